@@ -1,0 +1,71 @@
+// The BVH seam: Embree behind an opaque pointer, with build, closest-hit and any-hit queries.
+#pragma once
+
+#include "lancer/core/math.h"
+#include "lancer/core/ray.h"
+
+#include <cstdint>
+#include <memory>
+
+namespace lancer {
+
+/// Triangle data shared with Embree; positions must have one readable element past the end.
+struct AccelMesh {
+  const Vec3* positions = nullptr;
+  size_t vertex_count = 0;
+  const uint32_t* indices = nullptr;
+  size_t triangle_count = 0;
+};
+
+/// An analytic sphere; its address must stay valid for the accel's lifetime.
+struct AccelSphere {
+  Vec3 center{0.0f};
+  float radius = 1.0f;
+};
+
+/// Closest hit: `object` is the top-level id passed to add_*; u, v are Embree's barycentrics.
+struct RawHit {
+  float t = 0.0f;
+  float u = 0.0f;
+  float v = 0.0f;
+  uint32_t object = 0;
+  uint32_t primitive = 0;
+};
+
+struct AccelOptions {
+  enum class Quality { Low, Medium, High };
+  Quality quality = Quality::Medium;
+  bool robust = false;  // Embree's watertight-at-a-cost traversal
+  bool compact = false;
+  int threads = 0;      // BVH build threads, 0 = all cores
+};
+
+class EmbreeAccel {
+ public:
+  explicit EmbreeAccel(const AccelOptions& options = {});
+  ~EmbreeAccel();
+  EmbreeAccel(const EmbreeAccel&) = delete;
+  EmbreeAccel& operator=(const EmbreeAccel&) = delete;
+
+  /// Top-level geometry, already in render space.
+  void add_mesh(uint32_t object, const AccelMesh& mesh);
+  void add_sphere(uint32_t object, const AccelSphere* sphere);
+
+  /// A prototype is built once in its own BVH and placed by add_instance.
+  uint32_t add_mesh_prototype(const AccelMesh& mesh);
+  uint32_t add_sphere_prototype(const AccelSphere* sphere);
+  /// render_from_object is a column-major 3x4 affine matrix (12 floats).
+  void add_instance(uint32_t object, uint32_t prototype, const float* render_from_object);
+
+  /// Builds the BVHs; no add_* after this.
+  void commit();
+
+  bool intersect(const Ray& ray, RawHit& hit) const;
+  bool occluded(const Ray& ray) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace lancer

@@ -1,0 +1,18 @@
+// A ray in render space: origin, (not necessarily unit) direction and parametric extent.
+#pragma once
+
+#include "lancer/core/math.h"
+
+#include <limits>
+
+namespace lancer {
+
+struct Ray {
+  Vec3 o{0.0f};
+  Vec3 d{0.0f, 0.0f, -1.0f};
+  float tmax = std::numeric_limits<float>::infinity();
+
+  Vec3 at(float t) const { return o + t * d; }
+};
+
+}  // namespace lancer

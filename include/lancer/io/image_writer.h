@@ -1,0 +1,30 @@
+// Writes a film through OpenImageIO: EXR as linear float data, PNG/JPEG as display sRGB.
+#pragma once
+
+#include "lancer/render/film.h"
+
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace lancer {
+
+using MetadataValue = std::variant<int, float, std::string>;
+using ImageMetadata = std::vector<std::pair<std::string, MetadataValue>>;
+
+enum class ImageKind { Exr, Display };
+
+/// Kind of image for path's extension (.exr; .png, .jpg, .jpeg); throws UsageError otherwise.
+ImageKind image_kind_for(const std::string& path);
+
+/// Checks, before a render starts, that path can be written (extension, folder exists and is
+/// writable); throws UsageError naming the problem.
+void check_output_path(const std::string& path);
+
+/// Writes film to path through a temporary file in the same folder, renamed into place, so a
+/// failure never leaves a partial image under path. EXR: 32-bit float, ZIP, linear radiance with
+/// metadata. PNG/JPEG: radiance x 2^exposure_ev, sRGB-encoded, clamped to [0, 1], 8 bits.
+void write_image(const std::string& path, const Film& film, const ImageMetadata& metadata, float exposure_ev);
+
+}  // namespace lancer

@@ -1,0 +1,27 @@
+// Rays traced by type, counted per thread and summed at the end of a render.
+#pragma once
+
+#include <cstdint>
+
+namespace lancer {
+
+struct RayCounts {
+  uint64_t camera = 0;
+  uint64_t shadow = 0;
+  uint64_t reflection = 0;
+  uint64_t refraction = 0;
+  uint64_t nonfinite_samples = 0;  // samples whose radiance was NaN/Inf (dropped, reported)
+
+  uint64_t total() const { return camera + shadow + reflection + refraction; }
+
+  RayCounts& operator+=(const RayCounts& o) {
+    camera += o.camera;
+    shadow += o.shadow;
+    reflection += o.reflection;
+    refraction += o.refraction;
+    nonfinite_samples += o.nonfinite_samples;
+    return *this;
+  }
+};
+
+}  // namespace lancer

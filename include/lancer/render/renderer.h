@@ -1,0 +1,33 @@
+// The pixel loop: image tiles over TBB, one sampler per pixel sample, results into the film.
+#pragma once
+
+#include "lancer/render/film.h"
+#include "lancer/render/ray_counts.h"
+#include "lancer/render/sampler.h"
+#include "lancer/render/whitted_integrator.h"
+
+#include <functional>
+
+namespace lancer {
+
+class Scene;
+
+struct RenderOptions {
+  int threads = 0;     // 0 = all cores
+  int tile_size = 16;  // pixels per tile side; the image does not depend on it
+  SamplerKind sampler = SamplerKind::Stratified;
+  IntegratorOptions integrator;
+  /// Called with the fraction done, at most every 100 ms, from one thread at a time.
+  std::function<void(double)> progress;
+};
+
+struct RenderOutput {
+  Film film;
+  RayCounts counts;
+  double seconds = 0.0;
+};
+
+/// Renders scene (committed) with its render settings; bit-identical for any threads/tile_size.
+RenderOutput render_image(const Scene& scene, const RenderOptions& options);
+
+}  // namespace lancer

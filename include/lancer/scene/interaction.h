@@ -1,0 +1,21 @@
+// What a ray hit: the point with its floating-point error bound, normals, uv and material.
+#pragma once
+
+#include "lancer/core/math.h"
+
+#include <cstdint>
+
+namespace lancer {
+
+struct SurfaceInteraction {
+  Vec3 p{0.0f};        // hit point, render space
+  Vec3 p_error{0.0f};  // per-axis bound on |p - exact hit point|
+  Vec3 ng{0.0f};       // unit geometric normal, front side by winding (outward for spheres)
+  Vec3 ns{0.0f};       // unit shading normal, on the same side as ng
+  Vec2 uv{0.0f};
+  float t = 0.0f;      // ray parameter of the hit
+  uint32_t material = 0;
+  uint32_t object = 0;
+};
+
+}  // namespace lancer

@@ -1,0 +1,28 @@
+// Triangle meshes in object space: positions, optional per-vertex normals and uvs, indices.
+#pragma once
+
+#include "lancer/core/math.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lancer {
+
+struct TriangleMesh {
+  std::string name;
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;     // empty, or one per position (shading normals)
+  std::vector<Vec2> uvs;         // empty, or one per position
+  std::vector<uint32_t> indices; // three per triangle, counter-clockwise = front
+
+  size_t triangle_count() const { return indices.size() / 3; }
+};
+
+/// An axis-aligned box [lo, hi] as 12 triangles with outward faces.
+TriangleMesh make_box_mesh(const Vec3& lo, const Vec3& hi);
+
+/// A parallelogram p0, p1, p2 = p1 + p3 - p0, p3 as two triangles; front = cross(p1-p0, p3-p0).
+TriangleMesh make_quad_mesh(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3);
+
+}  // namespace lancer

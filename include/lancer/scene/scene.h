@@ -1,0 +1,76 @@
+// The scene: what the loaders fill in (world space), then commit() builds render space and the BVH.
+#pragma once
+
+#include "lancer/accel/embree_accel.h"
+#include "lancer/core/ray.h"
+#include "lancer/scene/camera.h"
+#include "lancer/scene/interaction.h"
+#include "lancer/scene/light.h"
+#include "lancer/scene/material.h"
+#include "lancer/scene/mesh.h"
+#include "lancer/scene/render_settings.h"
+#include "lancer/scene/shape.h"
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lancer {
+
+struct Bounds3 {
+  DVec3 lo{std::numeric_limits<double>::infinity()};
+  DVec3 hi{-std::numeric_limits<double>::infinity()};
+  void extend(const DVec3& p) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
+  bool empty() const { return lo.x > hi.x; }
+};
+
+/// Counts for `lancer info`, in world space.
+struct SceneSummary {
+  size_t shapes = 0;
+  size_t triangles = 0;  // with instancing expanded
+  size_t unique_triangles = 0;
+  size_t spheres = 0;
+  size_t instanced_shapes = 0;
+  size_t lights = 0;
+  size_t materials = 0;
+  Bounds3 bounds;
+};
+
+class Scene {
+ public:
+  Scene();
+  ~Scene();
+  Scene(Scene&&) noexcept;
+  Scene& operator=(Scene&&) noexcept;
+
+  // description, filled by the loaders (world space)
+  std::string source = "<built-in>";
+  std::vector<Material> materials;
+  std::vector<Light> lights;
+  std::vector<TriangleMesh> meshes;
+  std::vector<Sphere> spheres;
+  std::vector<Shape> shapes;
+  Camera camera;
+  RenderSettings render;
+
+  SceneSummary summary() const;
+
+  /// Moves everything into render space (world space shifted so the camera is at the origin,
+  /// computed in double precision) and builds the BVH. The description must not change after.
+  void commit(const AccelOptions& options = {});
+  bool committed() const { return m_compiled != nullptr; }
+
+  // after commit
+  DVec3 render_origin() const;  // world position of the render-space origin
+  const std::vector<RenderLight>& render_lights() const;
+  const CameraRays& camera_rays() const;
+  bool intersect(const Ray& ray, SurfaceInteraction& si) const;
+  bool occluded(const Ray& ray) const;
+
+ private:
+  struct Compiled;
+  std::unique_ptr<Compiled> m_compiled;
+};
+
+}  // namespace lancer

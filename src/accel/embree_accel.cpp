@@ -1,0 +1,259 @@
+// All Embree calls live here: device, scenes, triangle/sphere/instance geometry, ray queries.
+#include "lancer/accel/embree_accel.h"
+
+#include <embree3/rtcore.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace lancer {
+namespace {
+
+// Embree reports errors through this callback (C code: no exception may cross it); the message
+// is kept and raised by the next commit.
+void embree_error(void* user, RTCError code, const char* message) {
+  if (code == RTC_ERROR_NONE) return;
+  auto* last = static_cast<std::string*>(user);
+  if (last->empty()) {
+    *last = "Embree error " + std::to_string(int(code)) + ": " + (message ? message : "unknown");
+  }
+}
+
+RTCBuildQuality to_rtc(AccelOptions::Quality q) {
+  switch (q) {
+    case AccelOptions::Quality::Low: return RTC_BUILD_QUALITY_LOW;
+    case AccelOptions::Quality::High: return RTC_BUILD_QUALITY_HIGH;
+    default: return RTC_BUILD_QUALITY_MEDIUM;
+  }
+}
+
+void sphere_bounds(const RTCBoundsFunctionArguments* args) {
+  const auto* s = static_cast<const AccelSphere*>(args->geometryUserPtr);
+  RTCBounds* b = args->bounds_o;
+  // pad by a few ulps so the BVH never clips a hit found by the quadratic
+  const float r = s->radius * (1.0f + 1e-6f);
+  b->lower_x = s->center.x - r;
+  b->lower_y = s->center.y - r;
+  b->lower_z = s->center.z - r;
+  b->upper_x = s->center.x + r;
+  b->upper_y = s->center.y + r;
+  b->upper_z = s->center.z + r;
+}
+
+/// Nearest root of |o + t d - c| = r inside (tnear, tfar), or -1. Uses the stable form of
+/// Haines et al. (Ray Tracing Gems, ch. 7) and rejects roots within the error bound of t = 0, so
+/// a ray leaving the sphere's surface does not hit it again.
+float sphere_root(const AccelSphere& s, const Vec3& o, const Vec3& d, float tnear, float tfar) {
+  const Vec3 f = o - s.center;
+  const float a = glm::dot(d, d);
+  const float b = glm::dot(f, d);  // half of the usual b
+  const Vec3 l = f - (b / a) * d;
+  const float disc = a * (s.radius * s.radius - glm::dot(l, l));
+  if (disc < 0.0f) return -1.0f;
+  const float c = glm::dot(f, f) - s.radius * s.radius;
+  const float q = -(b + std::copysign(std::sqrt(disc), b));
+  float t0 = q != 0.0f ? c / q : 0.0f;
+  float t1 = q / a;
+  if (t0 > t1) std::swap(t0, t1);
+  const float t_error = 16.0f * std::numeric_limits<float>::epsilon() *
+                        (glm::length(f) + s.radius) / std::sqrt(a);
+  const float lo = std::max(tnear, t_error);
+  if (t0 > lo && t0 < tfar) return t0;
+  if (t1 > lo && t1 < tfar) return t1;
+  return -1.0f;
+}
+
+void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
+  const auto* s = static_cast<const AccelSphere*>(args->geometryUserPtr);
+  const unsigned n = args->N;
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, n);
+  RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, n);
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] != -1) continue;
+    const Vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
+    const Vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
+    const float t = sphere_root(*s, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i));
+    if (t < 0.0f) continue;
+    const Vec3 ng = o + t * d - s->center;
+    RTCRayN_tfar(ray, n, i) = t;
+    RTCHitN_Ng_x(hit, n, i) = ng.x;
+    RTCHitN_Ng_y(hit, n, i) = ng.y;
+    RTCHitN_Ng_z(hit, n, i) = ng.z;
+    RTCHitN_u(hit, n, i) = 0.0f;
+    RTCHitN_v(hit, n, i) = 0.0f;
+    RTCHitN_primID(hit, n, i) = args->primID;
+    RTCHitN_geomID(hit, n, i) = args->geomID;
+    RTCHitN_instID(hit, n, i, 0) = args->context->instID[0];
+  }
+}
+
+void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
+  const auto* s = static_cast<const AccelSphere*>(args->geometryUserPtr);
+  const unsigned n = args->N;
+  RTCRayN* ray = args->ray;
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] != -1) continue;
+    const Vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
+    const Vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
+    if (sphere_root(*s, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i)) >= 0.0f) {
+      RTCRayN_tfar(ray, n, i) = -std::numeric_limits<float>::infinity();
+    }
+  }
+}
+
+}  // namespace
+
+struct EmbreeAccel::Impl {
+  AccelOptions options;
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::vector<RTCScene> prototypes;
+  std::string error;
+
+  void raise_error() {
+    if (!error.empty()) throw std::runtime_error(error);
+  }
+
+  RTCScene new_scene() {
+    RTCScene s = rtcNewScene(device);
+    int flags = RTC_SCENE_FLAG_NONE;
+    if (options.robust) flags |= RTC_SCENE_FLAG_ROBUST;
+    if (options.compact) flags |= RTC_SCENE_FLAG_COMPACT;
+    rtcSetSceneFlags(s, RTCSceneFlags(flags));
+    rtcSetSceneBuildQuality(s, to_rtc(options.quality));
+    return s;
+  }
+
+  RTCGeometry mesh_geometry(const AccelMesh& mesh) {
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, mesh.positions, 0,
+                               sizeof(Vec3), mesh.vertex_count);
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.indices, 0,
+                               3 * sizeof(uint32_t), mesh.triangle_count);
+    rtcSetGeometryBuildQuality(g, to_rtc(options.quality));
+    rtcCommitGeometry(g);
+    return g;
+  }
+
+  RTCGeometry sphere_geometry(const AccelSphere* sphere) {
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(g, 1);
+    rtcSetGeometryUserData(g, const_cast<AccelSphere*>(sphere));
+    rtcSetGeometryBoundsFunction(g, sphere_bounds, nullptr);
+    rtcSetGeometryIntersectFunction(g, sphere_intersect);
+    rtcSetGeometryOccludedFunction(g, sphere_occluded);
+    rtcCommitGeometry(g);
+    return g;
+  }
+
+  void attach(RTCScene s, RTCGeometry g, uint32_t id) {
+    rtcAttachGeometryByID(s, g, id);
+    rtcReleaseGeometry(g);
+  }
+
+  uint32_t add_prototype(RTCGeometry g) {
+    RTCScene s = new_scene();
+    attach(s, g, 0);
+    rtcCommitScene(s);
+    prototypes.push_back(s);
+    return uint32_t(prototypes.size() - 1);
+  }
+};
+
+EmbreeAccel::EmbreeAccel(const AccelOptions& options) : m_impl(std::make_unique<Impl>()) {
+  m_impl->options = options;
+  const std::string config = options.threads > 0 ? "threads=" + std::to_string(options.threads) : "";
+  m_impl->device = rtcNewDevice(config.c_str());
+  if (!m_impl->device) throw std::runtime_error("cannot create the Embree device");
+  rtcSetDeviceErrorFunction(m_impl->device, embree_error, &m_impl->error);
+  m_impl->scene = m_impl->new_scene();
+}
+
+EmbreeAccel::~EmbreeAccel() {
+  if (m_impl->scene) rtcReleaseScene(m_impl->scene);
+  for (RTCScene s : m_impl->prototypes) rtcReleaseScene(s);
+  if (m_impl->device) rtcReleaseDevice(m_impl->device);
+}
+
+void EmbreeAccel::add_mesh(uint32_t object, const AccelMesh& mesh) {
+  m_impl->attach(m_impl->scene, m_impl->mesh_geometry(mesh), object);
+}
+
+void EmbreeAccel::add_sphere(uint32_t object, const AccelSphere* sphere) {
+  m_impl->attach(m_impl->scene, m_impl->sphere_geometry(sphere), object);
+}
+
+uint32_t EmbreeAccel::add_mesh_prototype(const AccelMesh& mesh) {
+  return m_impl->add_prototype(m_impl->mesh_geometry(mesh));
+}
+
+uint32_t EmbreeAccel::add_sphere_prototype(const AccelSphere* sphere) {
+  return m_impl->add_prototype(m_impl->sphere_geometry(sphere));
+}
+
+void EmbreeAccel::add_instance(uint32_t object, uint32_t prototype, const float* render_from_object) {
+  RTCGeometry g = rtcNewGeometry(m_impl->device, RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(g, m_impl->prototypes.at(prototype));
+  rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, render_from_object);
+  rtcCommitGeometry(g);
+  m_impl->attach(m_impl->scene, g, object);
+}
+
+void EmbreeAccel::commit() {
+  m_impl->raise_error();
+  rtcCommitScene(m_impl->scene);
+  m_impl->raise_error();
+}
+
+bool EmbreeAccel::intersect(const Ray& ray, RawHit& hit) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray.org_x = ray.o.x;
+  rh.ray.org_y = ray.o.y;
+  rh.ray.org_z = ray.o.z;
+  rh.ray.tnear = 0.0f;
+  rh.ray.dir_x = ray.d.x;
+  rh.ray.dir_y = ray.d.y;
+  rh.ray.dir_z = ray.d.z;
+  rh.ray.time = 0.0f;
+  rh.ray.tfar = ray.tmax;
+  rh.ray.mask = ~0u;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(m_impl->scene, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  hit.t = rh.ray.tfar;
+  hit.u = rh.hit.u;
+  hit.v = rh.hit.v;
+  hit.object = rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID ? rh.hit.instID[0] : rh.hit.geomID;
+  hit.primitive = rh.hit.primID;
+  return true;
+}
+
+bool EmbreeAccel::occluded(const Ray& ray) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay r;
+  r.org_x = ray.o.x;
+  r.org_y = ray.o.y;
+  r.org_z = ray.o.z;
+  r.tnear = 0.0f;
+  r.dir_x = ray.d.x;
+  r.dir_y = ray.d.y;
+  r.dir_z = ray.d.z;
+  r.time = 0.0f;
+  r.tfar = ray.tmax;
+  r.mask = ~0u;
+  r.id = 0;
+  r.flags = 0;
+  rtcOccluded1(m_impl->scene, &context, &r);
+  return r.tfar == -std::numeric_limits<float>::infinity();
+}
+
+}  // namespace lancer

@@ -1,0 +1,49 @@
+// lancer's entry point: parse the command line, run one subcommand, map errors to exit codes
+// (0 success, 1 runtime failure, 2 bad arguments or bad scene).
+#include "app/commands.h"
+#include "lancer/core/error.h"
+#include "lancer/core/version.h"
+
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <string>
+
+int main(int argc, char** argv) {
+  CLI::App app{"lancer: a Whitted ray tracer (Embree, OpenImageIO). Renders scene files to EXR/PNG/JPEG.", "lancer"};
+  app.set_version_flag("--version", std::string("lancer ") + lancer::version_string());
+  app.require_subcommand(0, 1);
+
+  std::map<std::string, lancer::app::Command> commands;
+  commands["render"] = lancer::app::add_render_command(app);
+  commands["info"] = lancer::app::add_info_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "error: %s\nRun 'lancer --help' for usage.\n", e.what());
+    return 2;
+  }
+  if (app.get_subcommands().empty()) {
+    std::fputs(app.help().c_str(), stdout);
+    return 0;
+  }
+  try {
+    return commands.at(app.get_subcommands().front()->get_name())();
+  } catch (const lancer::SceneError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const lancer::UsageError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,109 @@
+// `lancer render`: load (or build the default scene), apply overrides, render, write images.
+#include "app/commands.h"
+#include "app/progress_bar.h"
+#include "lancer/core/error.h"
+#include "lancer/core/version.h"
+#include "lancer/io/image_writer.h"
+#include "lancer/io/scene_json.h"
+#include "lancer/io/scene_loader.h"
+#include "lancer/render/renderer.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <memory>
+#include <optional>
+
+namespace lancer::app {
+namespace {
+
+struct RenderArgs {
+  std::string scene;
+  std::vector<std::string> outputs;
+  std::optional<int> spp, width, height, max_depth;
+  std::optional<uint32_t> seed;
+  int threads = 0;
+  float exposure = 0.0f;
+  float ray_epsilon = 0.0f;
+  std::string sampler = "stratified";
+};
+
+std::string mega(uint64_t n) { return fmt::format("{:.2f}M", double(n) * 1e-6); }
+
+int run_render(const RenderArgs& a) {
+  if (a.outputs.empty()) throw UsageError("no output file (-o OUT.exr|png|jpg)");
+  for (const auto& out : a.outputs) check_output_path(out);
+  RenderOptions options;
+  if (!parse_sampler_kind(a.sampler, options.sampler)) throw UsageError(fmt::format("--sampler: unknown sampler \"{}\"", a.sampler));
+
+  const auto t0 = std::chrono::steady_clock::now();
+  Scene scene = a.scene.empty() ? default_scene() : load_scene(a.scene);
+  RenderSettings& rs = scene.render;
+  if (a.spp) rs.spp = *a.spp;
+  if (a.width) rs.width = *a.width;
+  if (a.height) rs.height = *a.height;
+  if (a.max_depth) rs.max_depth = *a.max_depth;
+  if (a.seed) rs.seed = *a.seed;
+
+  AccelOptions accel;
+  accel.threads = a.threads;
+  scene.commit(accel);
+  const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  options.threads = a.threads;
+  options.integrator.max_depth = rs.max_depth;
+  options.integrator.offset.fixed_epsilon = a.ray_epsilon;
+  ProgressBar bar;
+  if (bar.enabled()) options.progress = [&bar](double f) { bar.update(f); };
+  const RenderOutput result = render_image(scene, options);
+  bar.finish();
+
+  const ImageMetadata metadata = {
+      {"lancer:version", std::string(version_string())},
+      {"lancer:scene", scene.source},
+      {"lancer:spp", rs.spp},
+      {"lancer:seed", int(rs.seed)},
+      {"lancer:max_depth", rs.max_depth},
+      {"lancer:sampler", std::string(sampler_name(options.sampler))},
+      {"lancer:ray_epsilon", a.ray_epsilon},
+      {"lancer:render_time", float(result.seconds)},
+  };
+  for (const auto& out : a.outputs) write_image(out, result.film, metadata, a.exposure);
+
+  const RayCounts& c = result.counts;
+  fmt::print("{}x{}, {} spp, load+build {:.2f} s, render {:.2f} s, rays: camera {}, shadow {}, reflection {}, "
+             "refraction {} ({:.1f} Mrays/s)\n",
+             rs.width, rs.height, rs.spp, load_seconds, result.seconds, mega(c.camera), mega(c.shadow),
+             mega(c.reflection), mega(c.refraction), double(c.total()) * 1e-6 / result.seconds);
+  if (c.nonfinite_samples > 0) {
+    fmt::print(stderr, "warning: {} samples had NaN/Inf radiance and were replaced by black\n", c.nonfinite_samples);
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand("render", "Render a scene (the built-in Cornell box when SCENE is omitted)");
+  cmd->add_option("scene", args->scene, "Scene file (.json)");
+  cmd->add_option("-o,--output", args->outputs, "Output image(s): .exr (linear float), .png/.jpg (sRGB); repeatable")
+      ->default_str("render.png");
+  cmd->add_option("--spp", args->spp, "Samples per pixel")->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--width", args->width, "Image width in pixels")->check(CLI::Range(1, 32768));
+  cmd->add_option("--height", args->height, "Image height in pixels")->check(CLI::Range(1, 32768));
+  cmd->add_option("--max-depth", args->max_depth, "Maximum specular bounces (default 8)")->check(CLI::Range(0, 100000));
+  cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_option("--seed", args->seed, "Random seed");
+  cmd->add_option("--exposure", args->exposure, "Exposure in stops for PNG/JPEG output");
+  cmd->add_option("--ray-epsilon", args->ray_epsilon,
+                  "Fixed ray-origin offset in scene units (default 0: offsets from floating-point error bounds)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--sampler", args->sampler, "Pixel sampler: stratified (default) or independent");
+  return [args] {
+    if (args->outputs.empty()) args->outputs.push_back("render.png");
+    return run_render(*args);
+  };
+}
+
+}  // namespace lancer::app

@@ -1,0 +1,100 @@
+// OpenImageIO output: colour conversion with ImageBufAlgo, atomic rename into place.
+#include "lancer/io/image_writer.h"
+
+#include "lancer/core/error.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace lancer {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+OIIO::ImageBuf film_buffer(const Film& film) {
+  OIIO::ImageSpec spec(film.width(), film.height(), 3, OIIO::TypeDesc::FLOAT);
+  OIIO::ImageBuf buf(spec);
+  const std::vector<float> rgb = film.rgb();
+  buf.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, rgb.data());
+  return buf;
+}
+
+}  // namespace
+
+ImageKind image_kind_for(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".exr") return ImageKind::Exr;
+  if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") return ImageKind::Display;
+  throw UsageError(fmt::format("{}: unsupported output extension \"{}\" (use .exr, .png or .jpg)", path, ext));
+}
+
+void check_output_path(const std::string& path) {
+  image_kind_for(path);
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw UsageError(fmt::format("{}: output folder \"{}\" does not exist", path, dir.string()));
+  if (::access(dir.c_str(), W_OK) != 0) throw UsageError(fmt::format("{}: output folder \"{}\" is not writable", path, dir.string()));
+}
+
+void write_image(const std::string& path, const Film& film, const ImageMetadata& metadata, float exposure_ev) {
+  const ImageKind kind = image_kind_for(path);
+  OIIO::ImageBuf buf = film_buffer(film);
+  OIIO::TypeDesc format = OIIO::TypeDesc::FLOAT;
+  if (kind == ImageKind::Display) {
+    OIIO::ImageBuf exposed = OIIO::ImageBufAlgo::mul(buf, std::exp2(exposure_ev));
+    OIIO::ImageBuf encoded = OIIO::ImageBufAlgo::colorconvert(exposed, "linear", "sRGB");
+    buf = OIIO::ImageBufAlgo::clamp(encoded, 0.0f, 1.0f);
+    format = OIIO::TypeDesc::UINT8;
+    if (buf.has_error()) throw std::runtime_error(fmt::format("{}: colour conversion failed: {}", path, buf.geterror()));
+  }
+
+  OIIO::ImageSpec spec(film.width(), film.height(), 3, format);
+  if (kind == ImageKind::Exr) spec.attribute("compression", "zip");
+  spec.attribute("Software", "lancer");
+  for (const auto& [key, value] : metadata) {
+    if (const int* i = std::get_if<int>(&value)) spec.attribute(key, *i);
+    else if (const float* f = std::get_if<float>(&value)) spec.attribute(key, *f);
+    else spec.attribute(key, std::get<std::string>(value));
+  }
+
+  const fs::path target(path);
+  const fs::path tmp = target.parent_path() /
+                       fmt::format(".{}.tmp-{}{}", target.stem().string(), ::getpid(), target.extension().string());
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw std::runtime_error(fmt::format("{}: no image writer: {}", path, OIIO::geterror()));
+  bool ok = out->open(tmp.string(), spec);
+  if (ok) {
+    std::vector<float> pixels(size_t(film.width()) * film.height() * 3);
+    buf.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, pixels.data());
+    ok = out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) && out->close();
+  }
+  if (!ok) {
+    const std::string err = out->geterror();
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw std::runtime_error(fmt::format("{}: cannot write image: {}", path, err));
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error(fmt::format("{}: cannot move the image into place: {}", path, ec.message()));
+  }
+}
+
+}  // namespace lancer

@@ -1,0 +1,280 @@
+// Native JSON scenes: camera, render settings, named materials, shapes and delta lights.
+#include "lancer/io/scene_json.h"
+
+#include "io/json_reader.h"
+#include "io/json_transform.h"
+#include "lancer/core/error.h"
+#include "lancer/io/obj_reader.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace lancer {
+namespace {
+
+constexpr const char* format_tag = "lancer-scene/1";
+
+struct Parser {
+  std::string file;
+  std::string base_dir;
+  Scene scene;
+  std::map<std::string, uint32_t> material_ids;
+  std::map<std::string, uint32_t> obj_meshes;  // file path -> mesh index, so reuse instances
+
+  void camera(JsonObject c) {
+    const std::string type = c.get_string("type", "perspective");
+    if (type != "perspective") c.fail("type", fmt::format("unknown camera type \"{}\" (expected perspective)", type));
+    Camera& cam = scene.camera;
+    cam.position = c.get_vec3("position");
+    cam.look_at = c.get_vec3("look_at");
+    cam.up = c.get_vec3("up", DVec3(0, 1, 0));
+    cam.fov_y_degrees = float(c.get_number("fov_y", 40.0));
+    if (!(cam.fov_y_degrees > 0.0f && cam.fov_y_degrees < 180.0f)) c.fail("fov_y", "expected a field of view in (0, 180) degrees");
+    const DVec3 forward = cam.look_at - cam.position;
+    if (glm::length(forward) == 0.0) c.fail("look_at", "equals the camera position");
+    if (glm::length(glm::cross(forward, cam.up)) == 0.0) c.fail("up", "is parallel to the viewing direction");
+    c.check_unused({"type", "position", "look_at", "up", "fov_y"});
+  }
+
+  void render(JsonObject r) {
+    RenderSettings& s = scene.render;
+    s.width = int(r.get_int("width", s.width, 1, 32768));
+    s.height = int(r.get_int("height", s.height, 1, 32768));
+    s.spp = int(r.get_int("spp", s.spp, 1, 1 << 20));
+    s.max_depth = int(r.get_int("max_depth", s.max_depth, 0, 100000));
+    s.seed = uint32_t(r.get_int("seed", s.seed, 0, 0xffffffffLL));
+    s.background = r.get_color("background", s.background);
+    r.check_unused({"width", "height", "spp", "max_depth", "seed", "background"});
+  }
+
+  void material(const std::string& name, JsonObject m) {
+    Material mat;
+    mat.name = name;
+    const std::string type = m.get_string("type");
+    mat.ambient = m.get_color("ambient", mat.ambient);
+    if (type == "diffuse") {
+      mat.kind = MaterialKind::Diffuse;
+      mat.albedo = m.get_color("albedo", mat.albedo);
+      mat.specular = m.get_color("specular", mat.specular);
+      mat.exponent = float(m.get_number("exponent", 0.0));
+      if (mat.exponent < 0.0f) m.fail("exponent", "must be >= 0");
+      mat.two_sided = m.get_bool("two_sided", true);
+      m.check_unused({"type", "albedo", "specular", "exponent", "ambient", "two_sided"});
+    } else if (type == "mirror") {
+      mat.kind = MaterialKind::Mirror;
+      mat.reflectance = m.get_color("reflectance", mat.reflectance);
+      m.check_unused({"type", "reflectance", "ambient"});
+    } else if (type == "dielectric") {
+      mat.kind = MaterialKind::Dielectric;
+      mat.ior = float(m.get_number("ior", 1.5));
+      if (!(mat.ior > 0.0f)) m.fail("ior", fmt::format("must be > 0, got {}", mat.ior));
+      if (m.has("absorption")) {
+        JsonObject a = m.object("absorption");
+        const Vec3 color = a.get_color("color", Vec3(1.0f));
+        const double distance = a.get_number("distance", 1.0);
+        if (!(distance > 0.0)) a.fail("distance", "must be > 0");
+        for (int i = 0; i < 3; ++i) {
+          if (color[i] <= 0.0f || color[i] > 1.0f) a.fail("color", "components must be in (0, 1]: the fraction left after `distance`");
+          mat.sigma_a[i] = float(-std::log(double(color[i])) / distance);
+        }
+        a.check_unused({"color", "distance"});
+      }
+      m.check_unused({"type", "ior", "absorption", "ambient"});
+    } else {
+      m.fail("type", fmt::format("unknown material type \"{}\" (expected diffuse, mirror or dielectric)", type));
+    }
+    material_ids[name] = uint32_t(scene.materials.size());
+    scene.materials.push_back(mat);
+  }
+
+  uint32_t material_ref(JsonObject& s) {
+    const std::string name = s.get_string("material");
+    auto it = material_ids.find(name);
+    if (it == material_ids.end()) {
+      std::string known;
+      for (const auto& [k, v] : material_ids) known += (known.empty() ? "" : ", ") + k;
+      s.fail("material", fmt::format("unknown material \"{}\" (defined: {})", name, known.empty() ? "none" : known));
+    }
+    return it->second;
+  }
+
+  uint32_t add_mesh(TriangleMesh mesh) {
+    scene.meshes.push_back(std::move(mesh));
+    return uint32_t(scene.meshes.size() - 1);
+  }
+
+  std::vector<Vec3> vec3_list(JsonObject& s, const std::string& key) {
+    const auto& a = s.value(key);
+    if (!a.is_array()) s.fail(key, "expected an array of [x, y, z]");
+    std::vector<Vec3> out;
+    for (size_t i = 0; i < a.size(); ++i) out.emplace_back(json_vec3(a[i], file, fmt::format("{}[{}]", s.child_path(key), i)));
+    return out;
+  }
+
+  TriangleMesh inline_mesh(JsonObject& s) {
+    TriangleMesh mesh;
+    mesh.positions = vec3_list(s, "positions");
+    const auto& idx = s.value("indices");
+    if (!idx.is_array() || idx.size() % 3 != 0 || idx.empty()) s.fail("indices", "expected a non-empty array of 3 integers per triangle");
+    for (size_t i = 0; i < idx.size(); ++i) {
+      if (!idx[i].is_number_integer() || idx[i].get<long long>() < 0 || idx[i].get<long long>() >= (long long)mesh.positions.size()) {
+        s.fail("indices", fmt::format("element {} is not a vertex index (0 to {})", i, mesh.positions.size() - 1));
+      }
+      mesh.indices.push_back(idx[i].get<uint32_t>());
+    }
+    if (s.has("normals")) {
+      mesh.normals = vec3_list(s, "normals");
+      if (mesh.normals.size() != mesh.positions.size()) s.fail("normals", "needs one normal per position");
+    }
+    return mesh;
+  }
+
+  uint32_t obj_mesh(JsonObject& s) {
+    const std::string rel = s.get_string("file");
+    const std::string path = (std::filesystem::path(base_dir) / rel).lexically_normal().string();
+    auto it = obj_meshes.find(path);
+    if (it != obj_meshes.end()) return it->second;
+    if (!std::filesystem::exists(path)) s.fail("file", fmt::format("OBJ file \"{}\" not found", path));
+    const uint32_t id = add_mesh(read_obj(path));
+    obj_meshes[path] = id;
+    return id;
+  }
+
+  void shape(JsonObject s) {
+    Shape shape;
+    shape.name = s.get_string("name", "");
+    const std::string type = s.get_string("type");
+    shape.material = material_ref(s);
+    shape.world_from_object = read_transform(s, file);
+    if (type == "sphere") {
+      Sphere sphere;
+      sphere.center = s.get_vec3("center", DVec3(0.0));
+      sphere.radius = s.get_number("radius", 1.0);
+      if (!(sphere.radius > 0.0)) s.fail("radius", "must be > 0");
+      shape.kind = GeometryKind::Sphere;
+      shape.geometry = uint32_t(scene.spheres.size());
+      scene.spheres.push_back(sphere);
+      s.check_unused({"type", "name", "material", "transform", "center", "radius"});
+    } else if (type == "quad") {
+      const std::vector<Vec3> v = vec3_list(s, "vertices");
+      if (v.size() != 4) s.fail("vertices", "a quad needs 4 vertices");
+      if (glm::length(glm::cross(v[1] - v[0], v[3] - v[0])) == 0.0f) s.fail("vertices", "the quad has zero area");
+      shape.geometry = add_mesh(make_quad_mesh(v[0], v[1], v[2], v[3]));
+      s.check_unused({"type", "name", "material", "transform", "vertices"});
+    } else if (type == "box") {
+      const DVec3 lo = s.get_vec3("min"), hi = s.get_vec3("max");
+      if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) s.fail("max", "must be greater than min on every axis");
+      shape.geometry = add_mesh(make_box_mesh(Vec3(lo), Vec3(hi)));
+      s.check_unused({"type", "name", "material", "transform", "min", "max"});
+    } else if (type == "mesh") {
+      shape.geometry = s.has("file") ? obj_mesh(s) : add_mesh(inline_mesh(s));
+      s.check_unused({"type", "name", "material", "transform", "file", "positions", "indices", "normals"});
+    } else {
+      s.fail("type", fmt::format("unknown shape type \"{}\" (expected sphere, quad, box or mesh)", type));
+    }
+    scene.shapes.push_back(shape);
+  }
+
+  void light(JsonObject l) {
+    Light light;
+    light.name = l.get_string("name", "");
+    const std::string type = l.get_string("type");
+    if (type == "point") {
+      light.kind = LightKind::Point;
+      light.position = l.get_vec3("position");
+      light.intensity = l.get_color("intensity", Vec3(1.0f));
+      l.check_unused({"type", "name", "position", "intensity"});
+    } else if (type == "spot") {
+      light.kind = LightKind::Spot;
+      light.position = l.get_vec3("position");
+      const DVec3 dir = l.has("look_at") ? l.get_vec3("look_at") - light.position : l.get_vec3("direction");
+      if (glm::length(dir) == 0.0) l.fail(l.has("look_at") ? "look_at" : "direction", "gives a zero-length direction");
+      light.direction = glm::normalize(dir);
+      light.intensity = l.get_color("intensity", Vec3(1.0f));
+      const double outer = l.get_number("outer_angle", 30.0);
+      const double inner = l.get_number("inner_angle", 0.0);
+      if (!(outer > 0.0 && outer <= 90.0)) l.fail("outer_angle", "expected a half-angle in (0, 90] degrees");
+      if (!(inner >= 0.0 && inner <= outer)) l.fail("inner_angle", "expected a half-angle in [0, outer_angle] degrees");
+      light.cos_inner = float(std::cos(glm::radians(inner)));
+      light.cos_outer = float(std::cos(glm::radians(outer)));
+      l.check_unused({"type", "name", "position", "look_at", "direction", "intensity", "inner_angle", "outer_angle"});
+    } else if (type == "directional") {
+      light.kind = LightKind::Directional;
+      const DVec3 dir = l.get_vec3("direction");
+      if (glm::length(dir) == 0.0) l.fail("direction", "has zero length");
+      light.direction = glm::normalize(dir);
+      light.intensity = l.get_color("irradiance", Vec3(1.0f));
+      l.check_unused({"type", "name", "direction", "irradiance"});
+    } else {
+      l.fail("type", fmt::format("unknown light type \"{}\" (expected point, spot or directional)", type));
+    }
+    scene.lights.push_back(light);
+  }
+
+  template <typename F>
+  void each(JsonObject& root, const std::string& key, F&& f) {
+    if (!root.has(key)) return;
+    const auto& a = root.value(key);
+    if (!a.is_array()) root.fail(key, fmt::format("expected an array, got {}", json_type_name(a)));
+    for (size_t i = 0; i < a.size(); ++i) f(JsonObject(a[i], file, fmt::format("{}[{}]", key, i)));
+  }
+
+  void parse(const nlohmann::json& j) {
+    JsonObject root(j, file, "");
+    if (!root.has("format")) root.fail(fmt::format("missing \"format\": \"{}\"", format_tag));
+    const std::string format = root.get_string("format");
+    if (format != format_tag) root.fail("format", fmt::format("unsupported format \"{}\" (expected \"{}\")", format, format_tag));
+    root.get_string("name", "");
+    camera(root.object("camera"));
+    if (root.has("render")) render(root.object("render"));
+    if (root.has("materials")) {
+      JsonObject mats = root.object("materials");
+      const auto& m = root.value("materials");
+      for (auto it = m.begin(); it != m.end(); ++it) material(it.key(), mats.object(it.key()));
+    }
+    each(root, "shapes", [&](JsonObject s) { shape(std::move(s)); });
+    each(root, "lights", [&](JsonObject l) { light(std::move(l)); });
+    root.check_unused({"format", "name", "camera", "render", "materials", "shapes", "lights"});
+  }
+};
+
+/// "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> "line 3, column 5: ..."
+std::string clean_parse_message(const std::string& what) {
+  std::string m = what;
+  const size_t close = m.find("] ");
+  if (close != std::string::npos) m = m.substr(close + 2);
+  const std::string prefix = "parse error at ";
+  if (m.rfind(prefix, 0) == 0) m = m.substr(prefix.size());
+  return m;
+}
+
+}  // namespace
+
+Scene parse_scene_json(const std::string& text, const std::string& file, const std::string& base_dir) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw SceneError(fmt::format("{}: JSON syntax error at {}", file, clean_parse_message(e.what())));
+  }
+  Parser p{file, base_dir, {}, {}, {}};
+  p.scene.source = file;
+  p.parse(j);
+  return std::move(p.scene);
+}
+
+Scene load_scene_json(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(fmt::format("{}: cannot open scene file", path));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return parse_scene_json(ss.str(), path, dir.empty() ? "." : dir);
+}
+
+}  // namespace lancer

@@ -1,0 +1,43 @@
+// Private to src/scene: the render-space data that Scene::commit() builds and hits read.
+#pragma once
+
+#include "lancer/accel/embree_accel.h"
+#include "lancer/scene/scene.h"
+
+#include <vector>
+
+namespace lancer {
+
+/// Mesh data in the space Embree sees it: render space when baked, object space when instanced.
+struct CompiledMesh {
+  std::vector<Vec3> positions;  // one padding element past the end, for Embree's 16-byte reads
+  std::vector<Vec3> normals;
+  std::vector<Vec2> uvs;
+  std::vector<uint32_t> indices;
+  size_t vertex_count() const { return positions.empty() ? 0 : positions.size() - 1; }
+};
+
+/// One top-level object; its index is the Embree geometry id.
+struct CompiledObject {
+  GeometryKind kind = GeometryKind::Mesh;
+  uint32_t geometry = 0;  // into meshes or spheres
+  uint32_t material = 0;
+  bool instanced = false;
+  Mat4 render_from_object{1.0f};
+  Mat4 object_from_render{1.0f};
+  Mat3 normal_from_object{1.0f};  // inverse transpose of the linear part
+};
+
+struct Scene::Compiled {
+  DVec3 origin{0.0};
+  std::vector<CompiledMesh> meshes;
+  std::vector<AccelSphere> spheres;  // stable addresses: reserved before use
+  std::vector<CompiledObject> objects;
+  std::vector<RenderLight> lights;
+  CameraRays camera;
+  EmbreeAccel accel;
+
+  explicit Compiled(const AccelOptions& options) : accel(options) {}
+};
+
+}  // namespace lancer

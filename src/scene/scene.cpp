@@ -1,0 +1,186 @@
+// Scene::commit(): the camera-relative shift, baking or instancing of shapes, and the BVH build.
+#include "lancer/scene/scene.h"
+
+#include "scene/compiled_scene.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace lancer {
+namespace {
+
+/// A transform with orthogonal columns of equal length keeps a sphere a sphere.
+bool is_similarity(const DMat4& m, double& scale) {
+  const DVec3 c0(m[0]), c1(m[1]), c2(m[2]);
+  const double l0 = glm::length(c0), l1 = glm::length(c1), l2 = glm::length(c2);
+  scale = l0;
+  const double tol = 1e-9 * std::max({l0, l1, l2});
+  return std::abs(l0 - l1) <= tol && std::abs(l0 - l2) <= tol &&
+         std::abs(glm::dot(c0, c1)) <= tol * l0 && std::abs(glm::dot(c0, c2)) <= tol * l0 &&
+         std::abs(glm::dot(c1, c2)) <= tol * l1 && l0 > 0.0;
+}
+
+CompiledMesh object_space_mesh(const TriangleMesh& mesh) {
+  CompiledMesh out;
+  out.positions = mesh.positions;
+  out.positions.emplace_back(0.0f);
+  out.normals = mesh.normals;
+  out.uvs = mesh.uvs;
+  out.indices = mesh.indices;
+  return out;
+}
+
+/// Applies m (double precision) to every vertex; reverses the winding when m mirrors, so the
+/// front side stays the one the author meant.
+CompiledMesh baked_mesh(const TriangleMesh& mesh, const DMat4& m) {
+  CompiledMesh out;
+  out.positions.reserve(mesh.positions.size() + 1);
+  for (const Vec3& p : mesh.positions) out.positions.emplace_back(DVec3(m * glm::dvec4(DVec3(p), 1.0)));
+  out.positions.emplace_back(0.0f);
+  const glm::dmat3 nm = glm::transpose(glm::inverse(glm::dmat3(m)));
+  out.normals.reserve(mesh.normals.size());
+  for (const Vec3& n : mesh.normals) {
+    const DVec3 tn = nm * DVec3(n);
+    const double len = glm::length(tn);
+    out.normals.emplace_back(len > 0.0 ? Vec3(tn / len) : Vec3(0.0f));
+  }
+  out.uvs = mesh.uvs;
+  out.indices = mesh.indices;
+  if (glm::determinant(glm::dmat3(m)) < 0.0) {
+    for (size_t i = 0; i + 2 < out.indices.size(); i += 3) std::swap(out.indices[i + 1], out.indices[i + 2]);
+  }
+  return out;
+}
+
+AccelMesh accel_view(const CompiledMesh& m) {
+  return {m.positions.data(), m.vertex_count(), m.indices.data(), m.indices.size() / 3};
+}
+
+void set_instance_transform(CompiledObject& object, const DMat4& render_from_object) {
+  object.instanced = true;
+  object.render_from_object = Mat4(render_from_object);
+  object.object_from_render = Mat4(glm::inverse(render_from_object));
+  object.normal_from_object = Mat3(glm::transpose(glm::inverse(glm::dmat3(render_from_object))));
+}
+
+void column_major_3x4(const Mat4& m, float out[12]) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 3; ++r) out[c * 3 + r] = m[c][r];
+}
+
+}  // namespace
+
+Scene::Scene() = default;
+Scene::~Scene() = default;
+Scene::Scene(Scene&&) noexcept = default;
+Scene& Scene::operator=(Scene&&) noexcept = default;
+
+SceneSummary Scene::summary() const {
+  SceneSummary s;
+  s.shapes = shapes.size();
+  s.lights = lights.size();
+  s.materials = materials.size();
+  std::vector<int> uses(meshes.size(), 0);
+  for (const Shape& shape : shapes) {
+    if (shape.kind == GeometryKind::Mesh) {
+      ++uses[shape.geometry];
+      const TriangleMesh& mesh = meshes[shape.geometry];
+      s.triangles += mesh.triangle_count();
+      for (const Vec3& p : mesh.positions) s.bounds.extend(DVec3(shape.world_from_object * glm::dvec4(DVec3(p), 1.0)));
+    } else {
+      ++s.spheres;
+      const Sphere& sp = spheres[shape.geometry];
+      for (int corner = 0; corner < 8; ++corner) {
+        const DVec3 o(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
+        s.bounds.extend(DVec3(shape.world_from_object * glm::dvec4(sp.center + sp.radius * o, 1.0)));
+      }
+    }
+  }
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    if (uses[i] > 0) s.unique_triangles += meshes[i].triangle_count();
+    if (uses[i] > 1) s.instanced_shapes += size_t(uses[i]);
+  }
+  return s;
+}
+
+void Scene::commit(const AccelOptions& options) {
+  auto c = std::make_unique<Compiled>(options);
+  c->origin = camera.position;
+  const DMat4 render_from_world = glm::translate(DMat4(1.0), -c->origin);
+
+  std::vector<int> uses(meshes.size(), 0);
+  size_t sphere_count = 0;
+  for (const Shape& shape : shapes) {
+    if (shape.kind == GeometryKind::Mesh) ++uses[shape.geometry];
+    else ++sphere_count;
+  }
+  c->spheres.reserve(sphere_count);
+  std::vector<int> prototype_of_mesh(meshes.size(), -1);
+  std::vector<int> compiled_of_mesh(meshes.size(), -1);
+
+  for (const Shape& shape : shapes) {
+    const uint32_t id = uint32_t(c->objects.size());
+    CompiledObject object;
+    object.kind = shape.kind;
+    object.material = shape.material;
+    const DMat4 m = render_from_world * shape.world_from_object;
+    if (shape.kind == GeometryKind::Mesh) {
+      const TriangleMesh& mesh = meshes[shape.geometry];
+      if (uses[shape.geometry] == 1) {
+        object.geometry = uint32_t(c->meshes.size());
+        c->meshes.push_back(baked_mesh(mesh, m));
+        c->accel.add_mesh(id, accel_view(c->meshes.back()));
+      } else {
+        if (prototype_of_mesh[shape.geometry] < 0) {
+          compiled_of_mesh[shape.geometry] = int(c->meshes.size());
+          c->meshes.push_back(object_space_mesh(mesh));
+          prototype_of_mesh[shape.geometry] = int(c->accel.add_mesh_prototype(accel_view(c->meshes.back())));
+        }
+        object.geometry = uint32_t(compiled_of_mesh[shape.geometry]);
+        set_instance_transform(object, m);
+        float xfm[12];
+        column_major_3x4(object.render_from_object, xfm);
+        c->accel.add_instance(id, uint32_t(prototype_of_mesh[shape.geometry]), xfm);
+      }
+    } else {
+      const Sphere& sphere = spheres[shape.geometry];
+      double scale = 1.0;
+      object.geometry = uint32_t(c->spheres.size());
+      if (is_similarity(m, scale)) {
+        const DVec3 center(m * glm::dvec4(sphere.center, 1.0));
+        c->spheres.push_back({Vec3(center), float(sphere.radius * scale)});
+        c->accel.add_sphere(id, &c->spheres.back());
+      } else {
+        c->spheres.push_back({Vec3(sphere.center), float(sphere.radius)});
+        set_instance_transform(object, m);
+        float xfm[12];
+        column_major_3x4(object.render_from_object, xfm);
+        c->accel.add_instance(id, c->accel.add_sphere_prototype(&c->spheres.back()), xfm);
+      }
+    }
+    c->objects.push_back(object);
+  }
+  c->accel.commit();
+
+  for (const Light& light : lights) {
+    RenderLight r;
+    r.kind = light.kind;
+    r.position = Vec3(light.position - c->origin);
+    r.direction = Vec3(glm::normalize(light.direction));
+    r.intensity = light.intensity;
+    r.cos_inner = light.cos_inner;
+    r.cos_outer = light.cos_outer;
+    c->lights.push_back(r);
+  }
+  c->camera = CameraRays(camera, render.width, render.height);
+  m_compiled = std::move(c);
+}
+
+DVec3 Scene::render_origin() const { return m_compiled->origin; }
+const std::vector<RenderLight>& Scene::render_lights() const { return m_compiled->lights; }
+const CameraRays& Scene::camera_rays() const { return m_compiled->camera; }
+bool Scene::occluded(const Ray& ray) const { return m_compiled->accel.occluded(ray); }
+
+}  // namespace lancer

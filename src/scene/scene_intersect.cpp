@@ -1,0 +1,77 @@
+// Scene::intersect(): turns Embree's raw hit into a SurfaceInteraction with a bounded-error point.
+#include "lancer/core/float_bits.h"
+#include "lancer/scene/scene.h"
+
+#include "scene/compiled_scene.h"
+
+namespace lancer {
+namespace {
+
+Vec3 normalize_or(const Vec3& v, const Vec3& fallback) {
+  const float len2 = glm::dot(v, v);
+  return len2 > 0.0f && std::isfinite(len2) ? v / std::sqrt(len2) : fallback;
+}
+
+/// Point and error bound on a triangle from barycentrics (pbrt-v3, section 3.9.4).
+void triangle_point(const CompiledMesh& mesh, uint32_t prim, float u, float v, SurfaceInteraction& si) {
+  const uint32_t i0 = mesh.indices[3 * prim], i1 = mesh.indices[3 * prim + 1], i2 = mesh.indices[3 * prim + 2];
+  const Vec3 &p0 = mesh.positions[i0], &p1 = mesh.positions[i1], &p2 = mesh.positions[i2];
+  const float b0 = 1.0f - u - v;
+  si.p = b0 * p0 + u * p1 + v * p2;
+  si.p_error = gamma_bound(7) * (glm::abs(b0 * p0) + glm::abs(u * p1) + glm::abs(v * p2));
+  const Vec3 ng = glm::cross(p1 - p0, p2 - p0);
+  si.ng = normalize_or(ng, Vec3(0.0f, 0.0f, 1.0f));
+  si.ns = si.ng;
+  if (!mesh.normals.empty()) {
+    const Vec3 n = b0 * mesh.normals[i0] + u * mesh.normals[i1] + v * mesh.normals[i2];
+    si.ns = normalize_or(n, si.ng);
+    if (glm::dot(si.ns, si.ng) < 0.0f) si.ns = -si.ns;  // bad input normals: keep ns on ng's side
+  }
+  if (!mesh.uvs.empty()) si.uv = b0 * mesh.uvs[i0] + u * mesh.uvs[i1] + v * mesh.uvs[i2];
+}
+
+/// Point on a sphere, reprojected onto its surface (pbrt-v3, section 3.9.4).
+void sphere_point(const AccelSphere& s, const Vec3& p_approx, SurfaceInteraction& si) {
+  const Vec3 n = normalize_or(p_approx - s.center, Vec3(0.0f, 0.0f, 1.0f));
+  const Vec3 offset = s.radius * n;
+  si.p = s.center + offset;
+  si.p_error = gamma_bound(5) * glm::abs(offset) + gamma_bound(2) * glm::abs(si.p);
+  si.ng = n;
+  si.ns = n;
+  const float phi = std::atan2(n.z, n.x);
+  si.uv = Vec2(0.5f + phi * (0.5f * inv_pi), std::acos(glm::clamp(n.y, -1.0f, 1.0f)) * inv_pi);
+}
+
+/// Moves an object-space interaction to render space, growing the error bound (pbrt-v3 2.8.5).
+void to_render_space(const CompiledObject& o, SurfaceInteraction& si) {
+  const Mat4& m = o.render_from_object;
+  const Mat3 abs_m(glm::abs(Vec3(m[0])), glm::abs(Vec3(m[1])), glm::abs(Vec3(m[2])));
+  const Vec3 p = Vec3(m * Vec4(si.p, 1.0f));
+  si.p_error = (gamma_bound(3) + 1.0f) * (abs_m * si.p_error) +
+               gamma_bound(3) * (abs_m * glm::abs(si.p) + glm::abs(Vec3(m[3])));
+  si.p = p;
+  si.ng = normalize_or(o.normal_from_object * si.ng, si.ng);
+  si.ns = normalize_or(o.normal_from_object * si.ns, si.ng);
+}
+
+}  // namespace
+
+bool Scene::intersect(const Ray& ray, SurfaceInteraction& si) const {
+  RawHit hit;
+  if (!m_compiled->accel.intersect(ray, hit)) return false;
+  const CompiledObject& object = m_compiled->objects[hit.object];
+  si.t = hit.t;
+  si.material = object.material;
+  si.object = hit.object;
+  if (object.kind == GeometryKind::Mesh) {
+    triangle_point(m_compiled->meshes[object.geometry], hit.primitive, hit.u, hit.v, si);
+  } else {
+    Vec3 p = ray.at(hit.t);
+    if (object.instanced) p = Vec3(object.object_from_render * Vec4(p, 1.0f));
+    sphere_point(m_compiled->spheres[object.geometry], p, si);
+  }
+  if (object.instanced) to_render_space(object, si);
+  return true;
+}
+
+}  // namespace lancer
