@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB_RECURSE LANCER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(APPEND LANCER_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/support/test_scenes.cpp)
 add_executable(lancer_tests ${LANCER_TEST_SOURCES})
 target_link_libraries(lancer_tests PRIVATE lancer_core GTest::gtest_main)
 target_include_directories(lancer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -59,7 +59,22 @@ struct Parser {
     mat.ambient = m.get_color("ambient", mat.ambient);
     if (type == "diffuse") {
       mat.kind = MaterialKind::Diffuse;
-      mat.albedo = m.get_color("albedo", mat.albedo);
+      if (m.has("albedo") && m.value("albedo").is_object()) {
+        JsonObject t = m.object("albedo");
+        JsonObject c = t.object("checker");
+        t.check_unused({"checker"});
+        Texture tex;
+        tex.even = c.get_color("even", tex.even);
+        tex.odd = c.get_color("odd", tex.odd);
+        tex.scale = float(c.get_number("scale", tex.scale));
+        if (!(tex.scale > 0.0f)) c.fail("scale", "must be > 0");
+        c.check_unused({"even", "odd", "scale"});
+        mat.albedo = Rgb(1.0f);
+        mat.albedo_texture = int32_t(scene.textures.size());
+        scene.textures.push_back(tex);
+      } else {
+        mat.albedo = m.get_color("albedo", mat.albedo);
+      }
       mat.specular = m.get_color("specular", mat.specular);
       mat.exponent = float(m.get_number("exponent", 0.0));
       if (mat.exponent < 0.0f) m.fail("exponent", "must be >= 0");

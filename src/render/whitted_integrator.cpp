@@ -88,6 +88,7 @@ Rgb WhittedIntegrator::direct_light(const SurfaceInteraction& si, const Material
                                     RayCounts& counts) const {
   Rgb sum(0.0f);
   const bool highlight = m.exponent > 0.0f && max_component(m.specular) > 0.0f;
+  const Rgb albedo = m.albedo_texture < 0 ? m.albedo : m.albedo * eval_texture(m_scene.textures[size_t(m.albedo_texture)], si.uv);
   for (const RenderLight& light : m_scene.render_lights()) {
     const LightSample ls = sample_light(light, si.p);
     const float cos_s = glm::dot(si.ns, ls.wi);
@@ -96,7 +97,7 @@ Rgb WhittedIntegrator::direct_light(const SurfaceInteraction& si, const Material
                                       : spawn_ray_to(si, ls.target, m_options.offset);
     ++counts.shadow;
     if (m_scene.occluded(shadow)) continue;
-    Rgb f = m.albedo * inv_pi;
+    Rgb f = albedo * inv_pi;
     if (highlight) {
       // normalised Blinn-Phong: (e + 8) / (8 pi) (n.h)^e keeps the lobe's energy bounded
       const Vec3 h = glm::normalize(wo + ls.wi);

@@ -17,7 +17,8 @@ enum class MaterialKind : uint8_t {
 struct Material {
   std::string name;
   MaterialKind kind = MaterialKind::Diffuse;
-  Rgb albedo{0.8f};          // diffuse reflectance
+  Rgb albedo{0.8f};          // diffuse reflectance (multiplied by the texture, if any)
+  int32_t albedo_texture = -1;  // index into Scene::textures, -1 = none
   Rgb specular{0.0f};        // Blinn-Phong highlight colour (diffuse only)
   float exponent = 0.0f;     // Blinn-Phong exponent
   Rgb reflectance{1.0f};     // mirror F0

@@ -10,6 +10,7 @@
 #include "lancer/scene/mesh.h"
 #include "lancer/scene/render_settings.h"
 #include "lancer/scene/shape.h"
+#include "lancer/scene/texture.h"
 
 #include <limits>
 #include <memory>
@@ -47,6 +48,7 @@ class Scene {
   // description, filled by the loaders (world space)
   std::string source = "<built-in>";
   std::vector<Material> materials;
+  std::vector<Texture> textures;
   std::vector<Light> lights;
   std::vector<TriangleMesh> meshes;
   std::vector<Sphere> spheres;

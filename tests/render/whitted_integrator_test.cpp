@@ -1,0 +1,118 @@
+// Whitted transport against closed-form answers: a point light over a diffuse plane, a blocker,
+// mirrors, and deep recursion between two facing mirrors.
+#include "lancer/render/renderer.h"
+#include "lancer/render/whitted_integrator.h"
+#include "support/test_scenes.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace lancer {
+namespace {
+
+// L = albedo / pi * I cos(theta) / r^2 at the hit point of a ray
+double expected_radiance(double albedo, double intensity, const DVec3& p, const DVec3& light) {
+  const DVec3 d = light - p;
+  const double r2 = glm::dot(d, d);
+  const double cos_theta = d.y / std::sqrt(r2);
+  return albedo / M_PI * intensity * cos_theta / r2;
+}
+
+TEST(WhittedIntegrator, PointLightOverDiffusePlaneMatchesClosedForm) {
+  const DVec3 light(0.3, 2.0, -0.4), eye(0.0, 5.0, 0.0);
+  Scene scene = test::plane_with_point_light(0.5f, 7.0f, light, eye);
+  scene.commit();
+  const WhittedIntegrator integrator(scene, {});
+  RayCounts counts;
+  std::vector<PendingRay> stack;
+  int checked = 0;
+  for (double x = -3.0; x <= 3.0; x += 0.5) {
+    for (double z = -3.0; z <= 3.0; z += 0.75) {
+      const DVec3 target(x, 0.0, z);
+      Ray ray;  // render space: the camera sits at the origin
+      ray.o = Vec3(0.0f);
+      ray.d = Vec3(glm::normalize(target - eye));
+      const Rgb l = integrator.li(ray, counts, stack);
+      SurfaceInteraction si;
+      ASSERT_TRUE(scene.intersect(ray, si));
+      const DVec3 p = DVec3(si.p) + scene.render_origin();
+      const double expected = expected_radiance(0.5, 7.0, p, light);
+      EXPECT_NEAR(l.r, expected, 1e-4 * expected) << x << ", " << z;
+      EXPECT_EQ(l.r, l.g);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+  EXPECT_EQ(counts.shadow, uint64_t(checked));
+}
+
+TEST(WhittedIntegrator, PixelRadianceOfRenderedImageMatchesClosedForm) {
+  const DVec3 light(0.5, 1.5, 0.2), eye(0.0, 3.0, 0.0);
+  Scene scene = test::plane_with_point_light(0.8f, 2.0f, light, eye);
+  scene.camera.fov_y_degrees = 0.001f;  // a pixel's footprint is ~1e-7 units: the radiance is constant over it
+  scene.render.width = scene.render.height = 4;
+  scene.render.spp = 4;
+  scene.commit();
+  const RenderOutput out = render_image(scene, {});
+  const double expected = expected_radiance(0.8, 2.0, DVec3(0.0), light);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 4; ++x) EXPECT_NEAR(out.film.pixel(x, y).g, expected, 1e-4 * expected);
+}
+
+TEST(WhittedIntegrator, BlockerCastsAFullShadow) {
+  const DVec3 light(0.0, 2.0, 0.0), eye(0.0, 5.0, 0.0);
+  Scene scene = test::plane_with_point_light(0.5f, 7.0f, light, eye);
+  scene.spheres.push_back({DVec3(0.0, 1.0, 0.0), 0.2});
+  Shape blocker;
+  blocker.kind = GeometryKind::Sphere;
+  blocker.geometry = 0;
+  blocker.material = 0;
+  scene.shapes.push_back(blocker);
+  scene.commit();
+  const WhittedIntegrator integrator(scene, {});
+  RayCounts counts;
+  std::vector<PendingRay> stack;
+  auto radiance_at = [&](const DVec3& target) {
+    Ray ray;
+    ray.d = Vec3(glm::normalize(target - eye));
+    return integrator.li(ray, counts, stack).r;
+  };
+  // under the sphere's shadow (the ray from the eye passes by the sphere's side)
+  EXPECT_EQ(radiance_at(DVec3(0.5, 0.0, 0.05)) > 0.0f, true);  // outside the umbra: lit
+  EXPECT_EQ(radiance_at(DVec3(0.05, 0.0, 0.3)), 0.0f);          // the sphere (r 0.2 at h 1) shadows |x| < ~0.4
+  EXPECT_EQ(radiance_at(DVec3(0.3, 0.0, -0.2)), 0.0f);
+}
+
+TEST(WhittedIntegrator, TwoFacingMirrorsAtDepth1000DoNotOverflow) {
+  Scene scene;
+  Material mirror;
+  mirror.kind = MaterialKind::Mirror;
+  mirror.reflectance = Rgb(1.0f);
+  scene.materials.push_back(mirror);
+  scene.meshes.push_back(make_quad_mesh(Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(1, 1, 0), Vec3(-1, 1, 0)));
+  Shape a;
+  a.world_from_object = glm::translate(DMat4(1.0), DVec3(0, 0, -1));
+  Shape b;
+  b.world_from_object = glm::translate(DMat4(1.0), DVec3(0, 0, 1)) * glm::rotate(DMat4(1.0), M_PI, DVec3(0, 1, 0));
+  scene.shapes = {a, b};
+  scene.render.background = Rgb(1.0f);
+  scene.camera.position = DVec3(0, 0, 0);
+  scene.camera.look_at = DVec3(0, 0, -1);
+  scene.commit();
+  IntegratorOptions options;
+  options.max_depth = 1000;
+  const WhittedIntegrator integrator(scene, options);
+  RayCounts counts;
+  std::vector<PendingRay> stack;
+  Ray ray;
+  ray.d = Vec3(0, 0, -1);
+  const Rgb l = integrator.li(ray, counts, stack);
+  EXPECT_EQ(counts.reflection, 1000u);  // the path ends at max depth, black (no light)
+  EXPECT_EQ(l, Rgb(0.0f));
+  EXPECT_TRUE(is_finite(l));
+}
+
+}  // namespace
+}  // namespace lancer
