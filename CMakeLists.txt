@@ -29,7 +29,7 @@ configure_file(src/io/default_scene.cpp.in ${CMAKE_BINARY_DIR}/generated/default
 configure_file(src/core/version.cpp.in ${CMAKE_BINARY_DIR}/generated/version.cpp @ONLY)
 
 file(GLOB_RECURSE LANCER_CORE_SOURCES CONFIGURE_DEPENDS
-  src/core/*.cpp src/scene/*.cpp src/accel/*.cpp src/render/*.cpp src/io/*.cpp)
+  src/core/*.cpp src/scene/*.cpp src/accel/*.cpp src/render/*.cpp src/io/*.cpp src/compare/*.cpp)
 add_library(lancer_core STATIC ${LANCER_CORE_SOURCES}
   ${CMAKE_BINARY_DIR}/generated/default_scene.cpp
   ${CMAKE_BINARY_DIR}/generated/version.cpp)
@@ -40,7 +40,7 @@ target_link_libraries(lancer_core
 
 file(GLOB LANCER_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(lancer ${LANCER_APP_SOURCES})
-target_link_libraries(lancer PRIVATE lancer_core CLI11::CLI11 fmt::fmt TBB::tbb)
+target_link_libraries(lancer PRIVATE lancer_core CLI11::CLI11 fmt::fmt TBB::tbb nlohmann_json::nlohmann_json)
 target_include_directories(lancer PRIVATE src)
 
 # Procedural meshes for the sample scenes (dense OBJ files are generated, not committed).

@@ -12,3 +12,32 @@ target_compile_definitions(lancer_tests PRIVATE
   LANCER_BINARY="$<TARGET_FILE:lancer>")
 add_dependencies(lancer_tests lancer)
 gtest_discover_tests(lancer_tests DISCOVERY_TIMEOUT 60)
+
+# Image regression: every scene in scenes/ is rendered at the reference settings and compared with
+# tests/references/<scene>.exr (regenerate them with scripts/update-references).
+set(LANCER_REGRESSION_RENDER_ARGS "--width 128 --height 128 --spp 16" CACHE STRING "lancer render arguments of the references")
+set(LANCER_REGRESSION_MAX_RELMSE 1e-5)
+set(LANCER_REGRESSION_FAIL_THRESHOLD 0.02)
+set(LANCER_REGRESSION_FAIL_PERCENT 0.05)
+set(LANCER_REGRESSION_COMPARE_ARGS
+    "--max-relmse ${LANCER_REGRESSION_MAX_RELMSE} --fail-threshold ${LANCER_REGRESSION_FAIL_THRESHOLD} --fail-percent ${LANCER_REGRESSION_FAIL_PERCENT}")
+set(LANCER_REGRESSION_OUT ${CMAKE_BINARY_DIR}/regression)
+find_program(LANCER_OIIOTOOL oiiotool)
+target_compile_definitions(lancer_tests PRIVATE
+  LANCER_REGRESSION_MAX_RELMSE=${LANCER_REGRESSION_MAX_RELMSE}
+  LANCER_REGRESSION_FAIL_THRESHOLD=${LANCER_REGRESSION_FAIL_THRESHOLD}
+  LANCER_REGRESSION_FAIL_PERCENT=${LANCER_REGRESSION_FAIL_PERCENT})
+
+add_test(NAME regression.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${LANCER_REGRESSION_OUT})
+set_tests_properties(regression.clean PROPERTIES FIXTURES_SETUP regression_out LABELS regression)
+file(GLOB LANCER_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.json)
+foreach(scene IN LISTS LANCER_SCENES)
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME regression.${name}
+    COMMAND ${CMAKE_COMMAND} -DLANCER=$<TARGET_FILE:lancer> -DSCENE=${scene}
+            -DREFERENCE=${CMAKE_SOURCE_DIR}/tests/references/${name}.exr -DOUT_DIR=${LANCER_REGRESSION_OUT}
+            -DNAME=${name} "-DRENDER_ARGS=${LANCER_REGRESSION_RENDER_ARGS}"
+            "-DCOMPARE_ARGS=${LANCER_REGRESSION_COMPARE_ARGS}" -DOIIOTOOL=${LANCER_OIIOTOOL}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/regression/run_regression.cmake)
+  set_tests_properties(regression.${name} PROPERTIES LABELS regression FIXTURES_REQUIRED regression_out)
+endforeach()

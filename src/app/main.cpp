@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   std::map<std::string, lancer::app::Command> commands;
   commands["render"] = lancer::app::add_render_command(app);
   commands["info"] = lancer::app::add_info_command(app);
+  commands["compare"] = lancer::app::add_compare_command(app);
 
   try {
     app.parse(argc, argv);

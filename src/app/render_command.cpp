@@ -1,8 +1,10 @@
 // `lancer render`: load (or build the default scene), apply overrides, render, write images.
 #include "app/commands.h"
+#include "app/compare_options.h"
 #include "app/progress_bar.h"
 #include "lancer/core/error.h"
 #include "lancer/core/version.h"
+#include "lancer/io/image_reader.h"
 #include "lancer/io/image_writer.h"
 #include "lancer/io/scene_json.h"
 #include "lancer/io/scene_loader.h"
@@ -26,13 +28,18 @@ struct RenderArgs {
   float exposure = 0.0f;
   float ray_epsilon = 0.0f;
   std::string sampler = "stratified";
+  int tile_size = 16;
+  bool variance = false;
+  std::string compare_reference;
+  CompareArgs compare;
 };
 
 std::string mega(uint64_t n) { return fmt::format("{:.2f}M", double(n) * 1e-6); }
 
 int run_render(const RenderArgs& a) {
-  if (a.outputs.empty()) throw UsageError("no output file (-o OUT.exr|png|jpg)");
   for (const auto& out : a.outputs) check_output_path(out);
+  std::optional<Image> reference;
+  if (!a.compare_reference.empty()) reference = read_image(a.compare_reference);
   RenderOptions options;
   if (!parse_sampler_kind(a.sampler, options.sampler)) throw UsageError(fmt::format("--sampler: unknown sampler \"{}\"", a.sampler));
 
@@ -51,6 +58,8 @@ int run_render(const RenderArgs& a) {
   const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   options.threads = a.threads;
+  options.tile_size = a.tile_size;
+  options.track_variance = a.variance || (a.compare.noise_aware && reference);
   options.integrator.max_depth = rs.max_depth;
   options.integrator.offset.fixed_epsilon = a.ray_epsilon;
   ProgressBar bar;
@@ -68,15 +77,22 @@ int run_render(const RenderArgs& a) {
       {"lancer:ray_epsilon", a.ray_epsilon},
       {"lancer:render_time", float(result.seconds)},
   };
-  for (const auto& out : a.outputs) write_image(out, result.film, metadata, a.exposure);
+  Image image = result.film.to_image();
+  for (const auto& out : a.outputs) write_image(out, image, metadata, a.exposure);
 
   const RayCounts& c = result.counts;
-  fmt::print("{}x{}, {} spp, load+build {:.2f} s, render {:.2f} s, rays: camera {}, shadow {}, reflection {}, "
+  // with --json the figures own stdout; the summary goes to stderr
+  fmt::print(a.compare.json ? stderr : stdout, "{}x{}, {} spp, load+build {:.2f} s, render {:.2f} s, rays: camera {}, shadow {}, reflection {}, "
              "refraction {} ({:.1f} Mrays/s)\n",
              rs.width, rs.height, rs.spp, load_seconds, result.seconds, mega(c.camera), mega(c.shadow),
              mega(c.reflection), mega(c.refraction), double(c.total()) * 1e-6 / result.seconds);
   if (c.nonfinite_samples > 0) {
     fmt::print(stderr, "warning: {} samples had NaN/Inf radiance and were replaced by black\n", c.nonfinite_samples);
+  }
+  if (reference) {
+    image.metadata["lancer:spp"] = std::to_string(rs.spp);
+    const std::string name = a.outputs.empty() ? "render" : a.outputs.front();
+    return run_comparison(image, name, *reference, a.compare_reference, a.compare);
   }
   return 0;
 }
@@ -100,8 +116,15 @@ Command add_render_command(CLI::App& app) {
                   "Fixed ray-origin offset in scene units (default 0: offsets from floating-point error bounds)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--sampler", args->sampler, "Pixel sampler: stratified (default) or independent");
+  cmd->add_option("--tile-size", args->tile_size, "Tile side in pixels (the image does not depend on it)")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_flag("--variance", args->variance,
+                "Also write variance.R/G/B channels (variance of each pixel's mean) into EXR outputs");
+  cmd->add_option("--compare", args->compare_reference,
+                  "Compare the render against this reference image and exit 0/1 by the thresholds below");
+  add_compare_options(cmd, args->compare);
   return [args] {
-    if (args->outputs.empty()) args->outputs.push_back("render.png");
+    if (args->outputs.empty() && args->compare_reference.empty()) args->outputs.push_back("render.png");
     return run_render(*args);
   };
 }

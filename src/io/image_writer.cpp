@@ -25,11 +25,11 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-OIIO::ImageBuf film_buffer(const Film& film) {
-  OIIO::ImageSpec spec(film.width(), film.height(), 3, OIIO::TypeDesc::FLOAT);
+OIIO::ImageBuf image_buffer(const Image& image) {
+  OIIO::ImageSpec spec(image.width, image.height, image.channel_count(), OIIO::TypeDesc::FLOAT);
+  spec.channelnames = image.channels;
   OIIO::ImageBuf buf(spec);
-  const std::vector<float> rgb = film.rgb();
-  buf.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, rgb.data());
+  buf.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, image.pixels.data());
   return buf;
 }
 
@@ -51,19 +51,23 @@ void check_output_path(const std::string& path) {
   if (::access(dir.c_str(), W_OK) != 0) throw UsageError(fmt::format("{}: output folder \"{}\" is not writable", path, dir.string()));
 }
 
-void write_image(const std::string& path, const Film& film, const ImageMetadata& metadata, float exposure_ev) {
+void write_image(const std::string& path, const Image& image, const ImageMetadata& metadata, float exposure_ev,
+                 bool encode_srgb) {
   const ImageKind kind = image_kind_for(path);
-  OIIO::ImageBuf buf = film_buffer(film);
+  OIIO::ImageBuf buf = image_buffer(image);
   OIIO::TypeDesc format = OIIO::TypeDesc::FLOAT;
   if (kind == ImageKind::Display) {
-    OIIO::ImageBuf exposed = OIIO::ImageBufAlgo::mul(buf, std::exp2(exposure_ev));
-    OIIO::ImageBuf encoded = OIIO::ImageBufAlgo::colorconvert(exposed, "linear", "sRGB");
+    const int first3[] = {0, 1, 2};
+    OIIO::ImageBuf rgb = OIIO::ImageBufAlgo::channels(buf, 3, first3);
+    OIIO::ImageBuf exposed = OIIO::ImageBufAlgo::mul(rgb, std::exp2(exposure_ev));
+    OIIO::ImageBuf encoded = encode_srgb ? OIIO::ImageBufAlgo::colorconvert(exposed, "linear", "sRGB") : exposed;
     buf = OIIO::ImageBufAlgo::clamp(encoded, 0.0f, 1.0f);
     format = OIIO::TypeDesc::UINT8;
     if (buf.has_error()) throw std::runtime_error(fmt::format("{}: colour conversion failed: {}", path, buf.geterror()));
   }
 
-  OIIO::ImageSpec spec(film.width(), film.height(), 3, format);
+  OIIO::ImageSpec spec(image.width, image.height, buf.nchannels(), format);
+  spec.channelnames = buf.spec().channelnames;
   if (kind == ImageKind::Exr) spec.attribute("compression", "zip");
   spec.attribute("Software", "lancer");
   for (const auto& [key, value] : metadata) {
@@ -79,7 +83,7 @@ void write_image(const std::string& path, const Film& film, const ImageMetadata&
   if (!out) throw std::runtime_error(fmt::format("{}: no image writer: {}", path, OIIO::geterror()));
   bool ok = out->open(tmp.string(), spec);
   if (ok) {
-    std::vector<float> pixels(size_t(film.width()) * film.height() * 3);
+    std::vector<float> pixels(size_t(image.width) * image.height * size_t(buf.nchannels()));
     buf.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, pixels.data());
     ok = out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) && out->close();
   }

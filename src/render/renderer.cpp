@@ -26,7 +26,7 @@ using Clock = std::chrono::steady_clock;
 RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   const RenderSettings& rs = scene.render;
   RenderOutput out;
-  out.film = Film(rs.width, rs.height);
+  out.film = Film(rs.width, rs.height, options.track_variance);
   const int tile = std::max(1, options.tile_size);
   const int tiles_x = (rs.width + tile - 1) / tile;
   const int tiles_y = (rs.height + tile - 1) / tile;

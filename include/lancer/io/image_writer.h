@@ -1,7 +1,7 @@
 // Writes a film through OpenImageIO: EXR as linear float data, PNG/JPEG as display sRGB.
 #pragma once
 
-#include "lancer/render/film.h"
+#include "lancer/core/image.h"
 
 #include <string>
 #include <utility>
@@ -22,9 +22,11 @@ ImageKind image_kind_for(const std::string& path);
 /// writable); throws UsageError naming the problem.
 void check_output_path(const std::string& path);
 
-/// Writes film to path through a temporary file in the same folder, renamed into place, so a
-/// failure never leaves a partial image under path. EXR: 32-bit float, ZIP, linear radiance with
-/// metadata. PNG/JPEG: radiance x 2^exposure_ev, sRGB-encoded, clamped to [0, 1], 8 bits.
-void write_image(const std::string& path, const Film& film, const ImageMetadata& metadata, float exposure_ev);
+/// Writes image to path through a temporary file in the same folder, renamed into place, so a
+/// failure never leaves a partial image under path. EXR: every channel, 32-bit float, ZIP, with
+/// metadata. PNG/JPEG: the first three channels (linear RGB) x 2^exposure_ev, sRGB-encoded
+/// (or taken as already display-referred when encode_srgb is false), clamped, 8 bits.
+void write_image(const std::string& path, const Image& image, const ImageMetadata& metadata, float exposure_ev,
+                 bool encode_srgb = true);
 
 }  // namespace lancer

@@ -1,7 +1,9 @@
-// The film: linear RGB radiance per pixel, accumulated as weighted sums; knows no file formats.
+// The film: linear RGB radiance per pixel, accumulated as weighted sums (and, on request, the
+// per-pixel variance of the mean); knows no file formats.
 #pragma once
 
 #include "lancer/core/color.h"
+#include "lancer/core/image.h"
 
 #include <vector>
 
@@ -10,15 +12,20 @@ namespace lancer {
 class Film {
  public:
   Film() = default;
-  Film(int width, int height) : m_width(width), m_height(height), m_sum(size_t(width) * height, Rgb(0.0f)), m_weight(size_t(width) * height, 0.0f) {}
+  Film(int width, int height, bool track_variance = false);
 
   int width() const { return m_width; }
   int height() const { return m_height; }
+  bool tracks_variance() const { return !m_sum_sq.empty(); }
 
   void add(int x, int y, const Rgb& radiance, float weight = 1.0f) {
     const size_t i = size_t(y) * m_width + x;
     m_sum[i] += weight * radiance;
     m_weight[i] += weight;
+    if (!m_sum_sq.empty()) {
+      m_sum_sq[i] += glm::dvec3(radiance) * glm::dvec3(radiance);
+      ++m_count[i];
+    }
   }
 
   /// Reconstructed pixel value (weighted mean), black where nothing was added.
@@ -27,14 +34,22 @@ class Film {
     return m_weight[i] > 0.0f ? m_sum[i] / m_weight[i] : Rgb(0.0f);
   }
 
+  /// Estimated variance of the pixel's mean (sample variance / n); needs track_variance.
+  Rgb variance_of_mean(int x, int y) const;
+
   /// All pixels, row-major from the top-left, 3 floats each.
   std::vector<float> rgb() const;
+
+  /// Channels R, G, B (and variance.R, variance.G, variance.B when tracked).
+  Image to_image() const;
 
  private:
   int m_width = 0;
   int m_height = 0;
   std::vector<Rgb> m_sum;
   std::vector<float> m_weight;
+  std::vector<glm::dvec3> m_sum_sq;  // only with track_variance
+  std::vector<uint32_t> m_count;
 };
 
 }  // namespace lancer

@@ -16,6 +16,7 @@ struct RenderOptions {
   int threads = 0;     // 0 = all cores
   int tile_size = 16;  // pixels per tile side; the image does not depend on it
   SamplerKind sampler = SamplerKind::Stratified;
+  bool track_variance = false;  // the film also estimates each pixel's variance of the mean
   IntegratorOptions integrator;
   /// Called with the fraction done, at most every 100 ms, from one thread at a time.
   std::function<void(double)> progress;

@@ -1,0 +1,27 @@
+// `lancer compare TEST REFERENCE`: error figures and a pass/fail verdict between two images.
+#include "app/commands.h"
+#include "app/compare_options.h"
+#include "lancer/io/image_reader.h"
+
+#include <memory>
+
+namespace lancer::app {
+
+Command add_compare_command(CLI::App& app) {
+  struct Args {
+    std::string test, reference;
+    CompareArgs compare;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("compare", "Compare an image against a reference (exit 0 within thresholds, 1 not)");
+  cmd->add_option("test", args->test, "Image to check (any format OpenImageIO reads)")->required();
+  cmd->add_option("reference", args->reference, "Reference image")->required();
+  add_compare_options(cmd, args->compare);
+  return [args] {
+    const Image test = read_image(args->test);
+    const Image reference = read_image(args->reference);
+    return run_comparison(test, args->test, reference, args->reference, args->compare);
+  };
+}
+
+}  // namespace lancer::app
