@@ -215,7 +215,7 @@ bool EmbreeAccel::intersect(const Ray& ray, RawHit& hit) const {
   rh.ray.org_x = ray.o.x;
   rh.ray.org_y = ray.o.y;
   rh.ray.org_z = ray.o.z;
-  rh.ray.tnear = 0.0f;
+  rh.ray.tnear = ray.tmin;
   rh.ray.dir_x = ray.d.x;
   rh.ray.dir_y = ray.d.y;
   rh.ray.dir_z = ray.d.z;

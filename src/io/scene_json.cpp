@@ -64,8 +64,8 @@ struct Parser {
         JsonObject c = t.object("checker");
         t.check_unused({"checker"});
         Texture tex;
-        tex.even = c.get_color("even", tex.even);
-        tex.odd = c.get_color("odd", tex.odd);
+        tex.even = Vec4(c.get_color("even", Vec3(tex.even)), 1.0f);
+        tex.odd = Vec4(c.get_color("odd", Vec3(tex.odd)), 1.0f);
         tex.scale = float(c.get_number("scale", tex.scale));
         if (!(tex.scale > 0.0f)) c.fail("scale", "must be > 0");
         c.check_unused({"even", "odd", "scale"});
@@ -78,8 +78,9 @@ struct Parser {
       mat.specular = m.get_color("specular", mat.specular);
       mat.exponent = float(m.get_number("exponent", 0.0));
       if (mat.exponent < 0.0f) m.fail("exponent", "must be >= 0");
-      mat.two_sided = m.get_bool("two_sided", true);
-      m.check_unused({"type", "albedo", "specular", "exponent", "ambient", "two_sided"});
+      mat.back_face = m.get_bool("two_sided", true) ? BackFace::Shade : BackFace::Black;
+      mat.emission = m.get_color("emission", mat.emission);
+      m.check_unused({"type", "albedo", "specular", "exponent", "ambient", "two_sided", "emission"});
     } else if (type == "mirror") {
       mat.kind = MaterialKind::Mirror;
       mat.reflectance = m.get_color("reflectance", mat.reflectance);

@@ -13,6 +13,7 @@ struct CompiledMesh {
   std::vector<Vec3> positions;  // one padding element past the end, for Embree's 16-byte reads
   std::vector<Vec3> normals;
   std::vector<Vec2> uvs;
+  std::vector<Vec4> tangents;
   std::vector<uint32_t> indices;
   size_t vertex_count() const { return positions.empty() ? 0 : positions.size() - 1; }
 };

@@ -11,6 +11,13 @@ float spot_falloff(float cos_theta, float cos_inner, float cos_outer) {
   return x * x;
 }
 
+float range_window(float distance, float range) {
+  if (range <= 0.0f) return 1.0f;
+  const float r = distance / range;
+  const float x = std::clamp(1.0f - r * r * r * r, 0.0f, 1.0f);
+  return x * x;
+}
+
 LightSample sample_light(const RenderLight& light, const Vec3& p) {
   LightSample s;
   if (light.kind == LightKind::Directional) {
@@ -29,6 +36,7 @@ LightSample sample_light(const RenderLight& light, const Vec3& p) {
   if (light.kind == LightKind::Spot) {
     falloff = spot_falloff(glm::dot(-s.wi, light.direction), light.cos_inner, light.cos_outer);
   }
+  falloff *= range_window(std::sqrt(dist2), light.range);
   s.irradiance = light.intensity * (falloff / dist2);
   return s;
 }

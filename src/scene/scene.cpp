@@ -28,6 +28,7 @@ CompiledMesh object_space_mesh(const TriangleMesh& mesh) {
   out.positions.emplace_back(0.0f);
   out.normals = mesh.normals;
   out.uvs = mesh.uvs;
+  out.tangents = mesh.tangents;
   out.indices = mesh.indices;
   return out;
 }
@@ -47,6 +48,13 @@ CompiledMesh baked_mesh(const TriangleMesh& mesh, const DMat4& m) {
     out.normals.emplace_back(len > 0.0 ? Vec3(tn / len) : Vec3(0.0f));
   }
   out.uvs = mesh.uvs;
+  const glm::dmat3 lin(m);
+  out.tangents.reserve(mesh.tangents.size());
+  for (const Vec4& t : mesh.tangents) {
+    const DVec3 tt = lin * DVec3(Vec3(t));
+    const double len = glm::length(tt);
+    out.tangents.emplace_back(len > 0.0 ? Vec3(tt / len) : Vec3(0.0f), t.w);
+  }
   out.indices = mesh.indices;
   if (glm::determinant(glm::dmat3(m)) < 0.0) {
     for (size_t i = 0; i + 2 < out.indices.size(); i += 3) std::swap(out.indices[i + 1], out.indices[i + 2]);
@@ -172,6 +180,7 @@ void Scene::commit(const AccelOptions& options) {
     r.intensity = light.intensity;
     r.cos_inner = light.cos_inner;
     r.cos_outer = light.cos_outer;
+    r.range = light.range;
     c->lights.push_back(r);
   }
   c->camera = CameraRays(camera, render.width, render.height);

@@ -28,6 +28,10 @@ void triangle_point(const CompiledMesh& mesh, uint32_t prim, float u, float v, S
     if (glm::dot(si.ns, si.ng) < 0.0f) si.ns = -si.ns;  // bad input normals: keep ns on ng's side
   }
   if (!mesh.uvs.empty()) si.uv = b0 * mesh.uvs[i0] + u * mesh.uvs[i1] + v * mesh.uvs[i2];
+  if (!mesh.tangents.empty()) {
+    const Vec3 t = b0 * Vec3(mesh.tangents[i0]) + u * Vec3(mesh.tangents[i1]) + v * Vec3(mesh.tangents[i2]);
+    si.tangent = Vec4(t, mesh.tangents[i0].w < 0.0f ? -1.0f : 1.0f);
+  }
 }
 
 /// Point on a sphere, reprojected onto its surface (pbrt-v3, section 3.9.4).
@@ -52,6 +56,7 @@ void to_render_space(const CompiledObject& o, SurfaceInteraction& si) {
   si.p = p;
   si.ng = normalize_or(o.normal_from_object * si.ng, si.ng);
   si.ns = normalize_or(o.normal_from_object * si.ns, si.ng);
+  if (si.tangent.w != 0.0f) si.tangent = Vec4(Mat3(m) * Vec3(si.tangent), si.tangent.w);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@ namespace lancer {
 struct Ray {
   Vec3 o{0.0f};
   Vec3 d{0.0f, 0.0f, -1.0f};
+  float tmin = 0.0f;  // camera near clipping; secondary rays start at 0 (their origins are offset)
   float tmax = std::numeric_limits<float>::infinity();
 
   Vec3 at(float t) const { return o + t * d; }

@@ -33,6 +33,14 @@ struct PendingRay {
   MediumStack media;
 };
 
+/// How a smooth interface splits light (Fresnel R to reflection, the rest to transmission).
+struct InterfaceWeights {
+  float specular = 1.0f;       // scales the dielectric Fresnel reflectance
+  Rgb extra_reflection{0.0f};  // added to the reflection weight (metal part of a glTF material)
+  Rgb transmission{1.0f};      // tint of the transmitted part
+  bool thin = false;           // thin-walled: no bending, no medium change
+};
+
 class WhittedIntegrator {
  public:
   WhittedIntegrator(const Scene& scene, const IntegratorOptions& options);
@@ -42,11 +50,14 @@ class WhittedIntegrator {
   Rgb li(const Ray& ray, RayCounts& counts, std::vector<PendingRay>& stack) const;
 
  private:
-  Rgb direct_light(const SurfaceInteraction& si, const Material& m, const Vec3& wo, RayCounts& counts) const;
-  void scatter_dielectric(const PendingRay& in, const SurfaceInteraction& si, const Vec3& wo,
-                          std::vector<PendingRay>& stack) const;
+  void shade(const PendingRay& pr, SurfaceInteraction& si, const Material& m, const Vec3& wo, Rgb& radiance,
+             RayCounts& counts, std::vector<PendingRay>& stack) const;
+  template <typename BrdfCos>
+  Rgb direct_light(const SurfaceInteraction& si, RayCounts& counts, const BrdfCos& brdf_cos) const;
+  void scatter_interface(const PendingRay& in, const SurfaceInteraction& si, const Vec3& wo, const InterfaceWeights& w,
+                         std::vector<PendingRay>& stack) const;
   void push(std::vector<PendingRay>& stack, const PendingRay& parent, RayType type, const Ray& ray,
-            const Rgb& weight, const MediumStack& media) const;
+            const Rgb& weight, const MediumStack& media, int depth_step = 1) const;
 
   const Scene& m_scene;
   IntegratorOptions m_options;

@@ -13,6 +13,7 @@ struct SurfaceInteraction {
   Vec3 ng{0.0f};       // unit geometric normal, front side by winding (outward for spheres)
   Vec3 ns{0.0f};       // unit shading normal, on the same side as ng
   Vec2 uv{0.0f};
+  Vec4 tangent{0.0f};  // shading tangent (xyz, along +u) and bitangent sign (w); zero when the mesh has none
   float t = 0.0f;      // ray parameter of the hit
   uint32_t material = 0;
   uint32_t object = 0;

@@ -20,6 +20,7 @@ struct Light {
   Rgb intensity{1.0f};              // point, spot: radiant intensity I [W/sr]; directional: irradiance E
   float cos_inner = 1.0f;           // spot: full intensity inside this cone
   float cos_outer = 0.0f;           // spot: no light outside this cone
+  float range = 0.0f;               // point, spot: no light beyond this distance (0 = unlimited)
 };
 
 /// A light in render space, ready for sampling.
@@ -30,6 +31,7 @@ struct RenderLight {
   Rgb intensity{1.0f};
   float cos_inner = 1.0f;
   float cos_outer = 0.0f;
+  float range = 0.0f;
 };
 
 /// Incident light at a point: unit direction towards the light, irradiance on a surface facing
@@ -43,6 +45,9 @@ struct LightSample {
 
 /// Samples a delta light from render-space point p; irradiance is zero when p gets no light.
 LightSample sample_light(const RenderLight& light, const Vec3& p);
+
+/// The glTF range window: clamp(1 - (d / range)^4, 0, 1)^2 (1 when range is 0).
+float range_window(float distance, float range);
 
 /// The glTF smooth spot falloff: clamp((cos - cos_outer) / (cos_inner - cos_outer), 0, 1)^2.
 float spot_falloff(float cos_theta, float cos_inner, float cos_outer);

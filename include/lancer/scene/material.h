@@ -12,20 +12,52 @@ enum class MaterialKind : uint8_t {
   Diffuse,     // Lambert, optional normalised Blinn-Phong highlight for direct light
   Mirror,      // perfect specular reflection, Schlick Fresnel with F0 = reflectance
   Dielectric,  // smooth glass: exact Fresnel split into reflection and refraction
+  Pbr,         // glTF metallic-roughness (+ specular, transmission, volume, emission)
+};
+
+enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
+
+/// What a ray sees on the back of a surface (by winding) of an opaque material.
+enum class BackFace : uint8_t {
+  Shade,  // shaded like the front (two-sided)
+  Black,  // nothing: the back reflects no light
+  Cull,   // invisible: camera and specular rays pass through (glTF doubleSided = false)
 };
 
 struct Material {
   std::string name;
   MaterialKind kind = MaterialKind::Diffuse;
-  Rgb albedo{0.8f};          // diffuse reflectance (multiplied by the texture, if any)
+  // diffuse albedo; Pbr base colour (texture alpha x `alpha` = coverage)
+  Rgb albedo{0.8f};
   int32_t albedo_texture = -1;  // index into Scene::textures, -1 = none
-  Rgb specular{0.0f};        // Blinn-Phong highlight colour (diffuse only)
-  float exponent = 0.0f;     // Blinn-Phong exponent
-  Rgb reflectance{1.0f};     // mirror F0
-  float ior = 1.5f;          // dielectric index of refraction, relative to vacuum
-  Rgb sigma_a{0.0f};         // absorption coefficient inside a dielectric, per scene unit
+  // diffuse highlight
+  Rgb specular{0.0f};
+  float exponent = 0.0f;
+  // mirror
+  Rgb reflectance{1.0f};
+  // dielectric, Pbr transmission
+  float ior = 1.5f;          // relative to vacuum
+  Rgb sigma_a{0.0f};         // absorption coefficient inside, per scene unit
+  // Pbr
+  float metallic = 1.0f;
+  float roughness = 1.0f;                 // perceptual; GGX alpha = roughness^2
+  int32_t metallic_roughness_texture = -1;  // B = metallic, G = roughness
+  float specular_factor = 1.0f;           // KHR_materials_specular
+  Rgb specular_color{1.0f};
+  float transmission = 0.0f;              // KHR_materials_transmission
+  bool thin_walled = true;                // no KHR_materials_volume: no bending, no absorption
+  int32_t normal_texture = -1;
+  float normal_scale = 1.0f;
+  AlphaMode alpha_mode = AlphaMode::Opaque;
+  float alpha = 1.0f;
+  float alpha_cutoff = 0.5f;
+  // all kinds
+  Rgb emission{0.0f};        // emitted radiance (front side, or both when not culled/black)
+  int32_t emission_texture = -1;
   Rgb ambient{0.0f};         // constant radiance added at every hit (classic ambient term)
-  bool two_sided = true;     // false: the back side of the surface is black
+  BackFace back_face = BackFace::Shade;
+
+  bool emits() const { return emission.r > 0.0f || emission.g > 0.0f || emission.b > 0.0f; }
 };
 
 }  // namespace lancer

@@ -14,6 +14,7 @@ struct TriangleMesh {
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;     // empty, or one per position (shading normals)
   std::vector<Vec2> uvs;         // empty, or one per position
+  std::vector<Vec4> tangents;    // empty, or one per position: xyz tangent (along +u), w = bitangent sign
   std::vector<uint32_t> indices; // three per triangle, counter-clockwise = front
 
   size_t triangle_count() const { return indices.size() / 3; }

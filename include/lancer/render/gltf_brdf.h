@@ -1,0 +1,41 @@
+// The glTF 2.0 reference BRDF (spec Appendix B): Lambert diffuse + GGX specular with Schlick
+// Fresnel, mixed by metallic, with KHR_materials_specular and _transmission weights.
+#pragma once
+
+#include "lancer/core/color.h"
+#include "lancer/core/math.h"
+#include "lancer/scene/material.h"
+#include "lancer/scene/texture.h"
+
+#include <vector>
+
+namespace lancer {
+
+/// A Pbr material evaluated at one point (factors x textures).
+struct PbrPoint {
+  Rgb base_color{1.0f};
+  float metallic = 0.0f;
+  float roughness = 1.0f;
+  float alpha = 1.0f;  // GGX alpha = roughness^2
+  Rgb dielectric_f0{0.04f};
+  float specular = 1.0f;
+  float transmission = 0.0f;
+};
+
+/// Below this roughness a surface is a delta (mirror/glass) lobe, traced with specular rays.
+constexpr float smooth_roughness = 0.01f;
+
+PbrPoint resolve_pbr(const Material& m, const std::vector<Texture>& textures, const Vec2& uv);
+
+/// f(wo, wi) cos(theta_i) for direct light, all unit vectors, n on the side of wo.
+Rgb gltf_brdf_cos(const PbrPoint& p, const Vec3& n, const Vec3& wo, const Vec3& wi);
+
+/// Schlick Fresnel of the dielectric layer, KHR_materials_specular form: f0 + (1 - f0)(1 - c)^5.
+Rgb dielectric_fresnel(const PbrPoint& p, float cos_theta);
+
+/// GGX normal distribution D(h) for unit n.h.
+float ggx_d(float n_dot_h, float alpha);
+/// Height-correlated Smith visibility V = G / (4 |n.l| |n.v|).
+float smith_v(float n_dot_l, float n_dot_v, float alpha);
+
+}  // namespace lancer
