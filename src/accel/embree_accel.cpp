@@ -3,7 +3,10 @@
 
 #include <embree3/rtcore.h>
 
+#include "lancer/core/hash.h"
+
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -104,6 +107,30 @@ void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
   }
 }
 
+uint32_t float_bits(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return u;
+}
+
+// rejects hits the mesh's alpha test does not accept
+void alpha_filter(const RTCFilterFunctionNArguments* args) {
+  const auto* test = static_cast<const AlphaTest*>(args->geometryUserPtr);
+  const unsigned n = args->N;
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] != -1) continue;
+    uint32_t h = hash_u32(float_bits(RTCRayN_org_x(args->ray, n, i)));
+    h = hash_combine(h, float_bits(RTCRayN_org_y(args->ray, n, i)));
+    h = hash_combine(h, float_bits(RTCRayN_org_z(args->ray, n, i)));
+    h = hash_combine(h, float_bits(RTCRayN_dir_x(args->ray, n, i)));
+    h = hash_combine(h, float_bits(RTCRayN_dir_y(args->ray, n, i)));
+    const uint32_t prim = RTCHitN_primID(args->hit, n, i);
+    if (!test->accept(test->user, prim, RTCHitN_u(args->hit, n, i), RTCHitN_v(args->hit, n, i), hash_combine(h, prim))) {
+      args->valid[i] = 0;
+    }
+  }
+}
+
 }  // namespace
 
 struct EmbreeAccel::Impl {
@@ -134,6 +161,11 @@ struct EmbreeAccel::Impl {
     rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.indices, 0,
                                3 * sizeof(uint32_t), mesh.triangle_count);
     rtcSetGeometryBuildQuality(g, to_rtc(options.quality));
+    if (mesh.alpha) {
+      rtcSetGeometryUserData(g, const_cast<AlphaTest*>(mesh.alpha));
+      rtcSetGeometryIntersectFilterFunction(g, alpha_filter);
+      rtcSetGeometryOccludedFilterFunction(g, alpha_filter);
+    }
     rtcCommitGeometry(g);
     return g;
   }

@@ -12,7 +12,7 @@ namespace lancer::app {
 Command add_info_command(CLI::App& app) {
   auto path = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("info", "Print what a scene contains");
-  cmd->add_option("scene", *path, "Scene file (.json); the built-in scene when omitted");
+  cmd->add_option("scene", *path, "Scene file (.json, .gltf, .glb); the built-in scene when omitted");
   return [path] {
     const Scene scene = path->empty() ? default_scene() : load_scene(*path);
     const SceneSummary s = scene.summary();

@@ -29,6 +29,7 @@ struct RenderArgs {
   float ray_epsilon = 0.0f;
   std::string sampler = "stratified";
   int tile_size = 16;
+  GltfOptions gltf;
   bool variance = false;
   std::string compare_reference;
   CompareArgs compare;
@@ -44,7 +45,7 @@ int run_render(const RenderArgs& a) {
   if (!parse_sampler_kind(a.sampler, options.sampler)) throw UsageError(fmt::format("--sampler: unknown sampler \"{}\"", a.sampler));
 
   const auto t0 = std::chrono::steady_clock::now();
-  Scene scene = a.scene.empty() ? default_scene() : load_scene(a.scene);
+  Scene scene = a.scene.empty() ? default_scene() : load_scene(a.scene, a.gltf);
   RenderSettings& rs = scene.render;
   if (a.spp) rs.spp = *a.spp;
   if (a.width) rs.width = *a.width;
@@ -102,7 +103,7 @@ int run_render(const RenderArgs& a) {
 Command add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "Render a scene (the built-in Cornell box when SCENE is omitted)");
-  cmd->add_option("scene", args->scene, "Scene file (.json)");
+  cmd->add_option("scene", args->scene, "Scene file (.json, .gltf, .glb)");
   cmd->add_option("-o,--output", args->outputs, "Output image(s): .exr (linear float), .png/.jpg (sRGB); repeatable")
       ->default_str("render.png");
   cmd->add_option("--spp", args->spp, "Samples per pixel")->check(CLI::Range(1, 1 << 20));
@@ -118,6 +119,13 @@ Command add_render_command(CLI::App& app) {
   cmd->add_option("--sampler", args->sampler, "Pixel sampler: stratified (default) or independent");
   cmd->add_option("--tile-size", args->tile_size, "Tile side in pixels (the image does not depend on it)")
       ->check(CLI::Range(1, 4096));
+  cmd->add_option("--scene", args->gltf.scene, "glTF: the scene index to render (default: the file's default scene)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--camera", args->gltf.camera, "glTF: camera name or index (default: the first camera in the scene)");
+  cmd->add_flag("!--no-default-lights", args->gltf.default_lights,
+                "glTF: do not add the default light rig to files without lights or emissive surfaces");
+  cmd->add_flag("--ignore-required-extensions", args->gltf.ignore_required_extensions,
+                "glTF: render files whose extensionsRequired lists unsupported extensions (with a warning each)");
   cmd->add_flag("--variance", args->variance,
                 "Also write variance.R/G/B channels (variance of each pixel's mean) into EXR outputs");
   cmd->add_option("--compare", args->compare_reference,

@@ -22,6 +22,7 @@ constexpr const char* format_tag = "lancer-scene/1";
 struct Parser {
   std::string file;
   std::string base_dir;
+  GltfOptions gltf;
   Scene scene;
   std::map<std::string, uint32_t> material_ids;
   std::map<std::string, uint32_t> obj_meshes;  // file path -> mesh index, so reuse instances
@@ -165,7 +166,7 @@ struct Parser {
     Shape shape;
     shape.name = s.get_string("name", "");
     const std::string type = s.get_string("type");
-    shape.material = material_ref(s);
+    if (type != "gltf" || s.has("material")) shape.material = material_ref(s);
     shape.world_from_object = read_transform(s, file);
     if (type == "sphere") {
       Sphere sphere;
@@ -187,11 +188,18 @@ struct Parser {
       if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) s.fail("max", "must be greater than min on every axis");
       shape.geometry = add_mesh(make_box_mesh(Vec3(lo), Vec3(hi)));
       s.check_unused({"type", "name", "material", "transform", "min", "max"});
+    } else if (type == "gltf") {
+      const std::string rel = s.get_string("file");
+      const std::string path = (std::filesystem::path(base_dir) / rel).lexically_normal().string();
+      if (!std::filesystem::exists(path)) s.fail("file", fmt::format("glTF file \"{}\" not found", path));
+      s.check_unused({"type", "name", "material", "transform", "file"});
+      append_gltf(scene, path, shape.world_from_object, gltf);
+      return;  // the file's own shapes and materials were added
     } else if (type == "mesh") {
       shape.geometry = s.has("file") ? obj_mesh(s) : add_mesh(inline_mesh(s));
       s.check_unused({"type", "name", "material", "transform", "file", "positions", "indices", "normals"});
     } else {
-      s.fail("type", fmt::format("unknown shape type \"{}\" (expected sphere, quad, box or mesh)", type));
+      s.fail("type", fmt::format("unknown shape type \"{}\" (expected sphere, quad, box, mesh or gltf)", type));
     }
     scene.shapes.push_back(shape);
   }
@@ -271,26 +279,27 @@ std::string clean_parse_message(const std::string& what) {
 
 }  // namespace
 
-Scene parse_scene_json(const std::string& text, const std::string& file, const std::string& base_dir) {
+Scene parse_scene_json(const std::string& text, const std::string& file, const std::string& base_dir,
+                       const GltfOptions& gltf) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw SceneError(fmt::format("{}: JSON syntax error at {}", file, clean_parse_message(e.what())));
   }
-  Parser p{file, base_dir, {}, {}, {}};
+  Parser p{file, base_dir, gltf, {}, {}, {}};
   p.scene.source = file;
   p.parse(j);
   return std::move(p.scene);
 }
 
-Scene load_scene_json(const std::string& path) {
+Scene load_scene_json(const std::string& path, const GltfOptions& gltf) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(fmt::format("{}: cannot open scene file", path));
   std::ostringstream ss;
   ss << in.rdbuf();
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_scene_json(ss.str(), path, dir.empty() ? "." : dir);
+  return parse_scene_json(ss.str(), path, dir.empty() ? "." : dir, gltf);
 }
 
 }  // namespace lancer

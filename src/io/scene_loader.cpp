@@ -11,12 +11,13 @@
 
 namespace lancer {
 
-Scene load_scene(const std::string& path) {
+Scene load_scene(const std::string& path, const GltfOptions& gltf) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   if (!std::filesystem::exists(path)) throw UsageError(fmt::format("{}: no such file", path));
-  if (ext == ".json") return load_scene_json(path);
-  throw UsageError(fmt::format("{}: unknown scene format \"{}\" (expected .json)", path, ext));
+  if (ext == ".json") return load_scene_json(path, gltf);
+  if (ext == ".gltf" || ext == ".glb") return load_gltf(path, gltf);
+  throw UsageError(fmt::format("{}: unknown scene format \"{}\" (expected .json, .gltf or .glb)", path, ext));
 }
 
 }  // namespace lancer

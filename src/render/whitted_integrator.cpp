@@ -22,7 +22,7 @@ Vec3 keep_on_side(const Vec3& w, const Vec3& fallback, const Vec3& ng, bool abov
 float ior_of(const Scene& scene, uint32_t id) { return id == MediumStack::none ? 1.0f : scene.materials[id].ior; }
 
 bool is_interface(const Material& m) {
-  return m.kind == MaterialKind::Dielectric || (m.kind == MaterialKind::Pbr && m.transmission > 0.0f && m.metallic < 1.0f);
+  return m.kind == MaterialKind::Dielectric || (m.kind == MaterialKind::Pbr && m.transmission > 0.0f);
 }
 
 }  // namespace

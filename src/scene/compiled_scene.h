@@ -4,6 +4,7 @@
 #include "lancer/accel/embree_accel.h"
 #include "lancer/scene/scene.h"
 
+#include <deque>
 #include <vector>
 
 namespace lancer {
@@ -29,9 +30,18 @@ struct CompiledObject {
   Mat3 normal_from_object{1.0f};  // inverse transpose of the linear part
 };
 
+/// What an alpha-tested mesh's filter needs: its uvs and its material's coverage.
+struct AlphaCoverage {
+  const CompiledMesh* mesh = nullptr;
+  const Material* material = nullptr;
+  const Texture* texture = nullptr;  // base colour texture (alpha channel), may be null
+  AlphaTest test;
+};
+
 struct Scene::Compiled {
   DVec3 origin{0.0};
-  std::vector<CompiledMesh> meshes;
+  std::deque<CompiledMesh> meshes;   // stable addresses (Embree shares the buffers)
+  std::deque<AlphaCoverage> alpha;
   std::vector<AccelSphere> spheres;  // stable addresses: reserved before use
   std::vector<CompiledObject> objects;
   std::vector<RenderLight> lights;

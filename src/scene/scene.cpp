@@ -3,10 +3,13 @@
 
 #include "scene/compiled_scene.h"
 
+#include "lancer/core/hash.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace lancer {
 namespace {
@@ -62,8 +65,21 @@ CompiledMesh baked_mesh(const TriangleMesh& mesh, const DMat4& m) {
   return out;
 }
 
-AccelMesh accel_view(const CompiledMesh& m) {
-  return {m.positions.data(), m.vertex_count(), m.indices.data(), m.indices.size() / 3};
+AccelMesh accel_view(const CompiledMesh& m, const AlphaTest* alpha) {
+  return {m.positions.data(), m.vertex_count(), m.indices.data(), m.indices.size() / 3, alpha};
+}
+
+/// Alpha coverage at a hit: MASK keeps alpha >= cutoff, BLEND keeps a hash-chosen fraction alpha.
+bool accept_alpha(const void* user, uint32_t prim, float u, float v, uint32_t ray_hash) {
+  const auto& a = *static_cast<const AlphaCoverage*>(user);
+  float alpha = a.material->alpha;
+  if (a.texture && !a.mesh->uvs.empty()) {
+    const uint32_t* idx = &a.mesh->indices[3 * size_t(prim)];
+    const Vec2 uv = (1.0f - u - v) * a.mesh->uvs[idx[0]] + u * a.mesh->uvs[idx[1]] + v * a.mesh->uvs[idx[2]];
+    alpha *= eval_texture(*a.texture, uv).a;
+  }
+  if (a.material->alpha_mode == AlphaMode::Mask) return alpha >= a.material->alpha_cutoff;
+  return unit_float(ray_hash) < alpha;
 }
 
 void set_instance_transform(CompiledObject& object, const DMat4& render_from_object) {
@@ -125,8 +141,18 @@ void Scene::commit(const AccelOptions& options) {
     else ++sphere_count;
   }
   c->spheres.reserve(sphere_count);
-  std::vector<int> prototype_of_mesh(meshes.size(), -1);
-  std::vector<int> compiled_of_mesh(meshes.size(), -1);
+  // prototypes per (mesh, alpha-tested material or -1): coverage belongs to the geometry
+  std::map<std::pair<uint32_t, int>, std::pair<uint32_t, uint32_t>> prototypes;  // -> (accel prototype, compiled mesh)
+  auto alpha_test = [&](const CompiledMesh& mesh, uint32_t material) -> const AlphaTest* {
+    const Material& mat = materials[material];
+    if (mat.alpha_mode == AlphaMode::Opaque) return nullptr;
+    AlphaCoverage& a = c->alpha.emplace_back();
+    a.mesh = &mesh;
+    a.material = &mat;
+    a.texture = mat.albedo_texture >= 0 ? &textures[size_t(mat.albedo_texture)] : nullptr;
+    a.test = {accept_alpha, &a};
+    return &a.test;
+  };
 
   for (const Shape& shape : shapes) {
     const uint32_t id = uint32_t(c->objects.size());
@@ -139,18 +165,22 @@ void Scene::commit(const AccelOptions& options) {
       if (uses[shape.geometry] == 1) {
         object.geometry = uint32_t(c->meshes.size());
         c->meshes.push_back(baked_mesh(mesh, m));
-        c->accel.add_mesh(id, accel_view(c->meshes.back()));
+        c->accel.add_mesh(id, accel_view(c->meshes.back(), alpha_test(c->meshes.back(), shape.material)));
       } else {
-        if (prototype_of_mesh[shape.geometry] < 0) {
-          compiled_of_mesh[shape.geometry] = int(c->meshes.size());
+        const int alpha_key = materials[shape.material].alpha_mode == AlphaMode::Opaque ? -1 : int(shape.material);
+        auto it = prototypes.find({shape.geometry, alpha_key});
+        if (it == prototypes.end()) {
+          const uint32_t compiled = uint32_t(c->meshes.size());
           c->meshes.push_back(object_space_mesh(mesh));
-          prototype_of_mesh[shape.geometry] = int(c->accel.add_mesh_prototype(accel_view(c->meshes.back())));
+          const AccelMesh view = accel_view(c->meshes.back(), alpha_test(c->meshes.back(), shape.material));
+          it = prototypes.emplace(std::make_pair(shape.geometry, alpha_key),
+                                  std::make_pair(c->accel.add_mesh_prototype(view), compiled)).first;
         }
-        object.geometry = uint32_t(compiled_of_mesh[shape.geometry]);
+        object.geometry = it->second.second;
         set_instance_transform(object, m);
         float xfm[12];
         column_major_3x4(object.render_from_object, xfm);
-        c->accel.add_instance(id, uint32_t(prototype_of_mesh[shape.geometry]), xfm);
+        c->accel.add_instance(id, it->second.first, xfm);
       }
     } else {
       const Sphere& sphere = spheres[shape.geometry];

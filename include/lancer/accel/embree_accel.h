@@ -9,12 +9,20 @@
 
 namespace lancer {
 
+/// Decides whether a hit on a triangle counts (alpha masks), for closest-hit and shadow rays.
+/// ray_hash identifies the ray, for stochastic coverage.
+struct AlphaTest {
+  bool (*accept)(const void* user, uint32_t primitive, float u, float v, uint32_t ray_hash) = nullptr;
+  const void* user = nullptr;
+};
+
 /// Triangle data shared with Embree; positions must have one readable element past the end.
 struct AccelMesh {
   const Vec3* positions = nullptr;
   size_t vertex_count = 0;
   const uint32_t* indices = nullptr;
   size_t triangle_count = 0;
+  const AlphaTest* alpha = nullptr;  // must outlive the accel; nullptr = opaque
 };
 
 /// An analytic sphere; its address must stay valid for the accel's lifetime.

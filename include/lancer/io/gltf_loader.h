@@ -1,0 +1,25 @@
+// glTF 2.0 (.gltf/.glb) scenes through tinygltf: meshes, node hierarchy, cameras, punctual
+// lights and metallic-roughness materials; the mapping is documented in docs/gltf.md.
+#pragma once
+
+#include "lancer/scene/scene.h"
+
+#include <string>
+
+namespace lancer {
+
+struct GltfOptions {
+  int scene = -1;                     // glTF scene index; -1 = the file's default scene
+  std::string camera;                 // camera name or index; empty = the first camera met
+  bool default_lights = true;         // add the default light rig to files with no light at all
+  bool ignore_required_extensions = false;
+};
+
+/// Loads a glTF file as a whole scene (camera, lights, default light rig when needed).
+Scene load_gltf(const std::string& path, const GltfOptions& options = {});
+
+/// Adds a glTF file's meshes, materials and lights to `scene` under world_from_file (native
+/// scenes' "gltf" shapes); cameras are ignored.
+void append_gltf(Scene& scene, const std::string& path, const DMat4& world_from_file, const GltfOptions& options = {});
+
+}  // namespace lancer
