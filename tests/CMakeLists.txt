@@ -3,9 +3,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB_RECURSE LANCER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-list(APPEND LANCER_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/support/test_scenes.cpp)
+list(FILTER LANCER_TEST_SOURCES EXCLUDE REGEX "/assets/")
+list(APPEND LANCER_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/support/test_scenes.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/gltf_fixture.cpp)
 add_executable(lancer_tests ${LANCER_TEST_SOURCES})
-target_link_libraries(lancer_tests PRIVATE lancer_core GTest::gtest_main)
+target_link_libraries(lancer_tests PRIVATE lancer_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(lancer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lancer_tests PRIVATE
   LANCER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -30,7 +31,7 @@ target_compile_definitions(lancer_tests PRIVATE
 
 add_test(NAME regression.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${LANCER_REGRESSION_OUT})
 set_tests_properties(regression.clean PROPERTIES FIXTURES_SETUP regression_out LABELS regression)
-file(GLOB LANCER_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.json)
+file(GLOB LANCER_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.json ${CMAKE_SOURCE_DIR}/scenes/*.gltf ${CMAKE_SOURCE_DIR}/scenes/*.glb)
 foreach(scene IN LISTS LANCER_SCENES)
   get_filename_component(name ${scene} NAME_WE)
   add_test(NAME regression.${name}
@@ -41,3 +42,9 @@ foreach(scene IN LISTS LANCER_SCENES)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/regression/run_regression.cmake)
   set_tests_properties(regression.${name} PROPERTIES LABELS regression FIXTURES_REQUIRED regression_out)
 endforeach()
+
+# Optional tier: the Khronos sample models in ../shared/gltf-assets (skips when absent).
+add_executable(lancer_gltf_assets_tests assets/gltf_assets_test.cpp)
+target_link_libraries(lancer_gltf_assets_tests PRIVATE lancer_core GTest::gtest_main fmt::fmt)
+target_compile_definitions(lancer_gltf_assets_tests PRIVATE LANCER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" LANCER_BINARY_DIR="${CMAKE_BINARY_DIR}")
+gtest_discover_tests(lancer_gltf_assets_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gltf-assets)
