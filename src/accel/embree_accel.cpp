@@ -107,6 +107,69 @@ void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
   }
 }
 
+void disk_bounds(const RTCBoundsFunctionArguments* args) {
+  const auto* d = static_cast<const AccelDisk*>(args->geometryUserPtr);
+  // per axis, the disk extends r * sqrt(1 - n_i^2) from its centre
+  const Vec3 ext = d->radius * (1.0f + 1e-6f) * glm::sqrt(glm::max(Vec3(0.0f), Vec3(1.0f) - d->normal * d->normal)) + Vec3(1e-7f * d->radius);
+  RTCBounds* b = args->bounds_o;
+  b->lower_x = d->center.x - ext.x;
+  b->lower_y = d->center.y - ext.y;
+  b->lower_z = d->center.z - ext.z;
+  b->upper_x = d->center.x + ext.x;
+  b->upper_y = d->center.y + ext.y;
+  b->upper_z = d->center.z + ext.z;
+}
+
+/// Ray parameter of the disk's plane within the disk, or -1; rejects t inside the error bound
+/// of t = 0 (a ray leaving the disk).
+float disk_root(const AccelDisk& d, const Vec3& o, const Vec3& dir, float tnear, float tfar) {
+  const float denom = glm::dot(d.normal, dir);
+  if (denom == 0.0f) return -1.0f;
+  const Vec3 f = d.center - o;
+  const float t = glm::dot(d.normal, f) / denom;
+  const float t_error = 8.0f * std::numeric_limits<float>::epsilon() * (glm::length(f) + d.radius) / glm::length(dir);
+  if (!(t > std::max(tnear, t_error) && t < tfar)) return -1.0f;
+  const Vec3 r = o + t * dir - d.center;
+  return glm::dot(r, r) <= d.radius * d.radius ? t : -1.0f;
+}
+
+void disk_intersect(const RTCIntersectFunctionNArguments* args) {
+  const auto* d = static_cast<const AccelDisk*>(args->geometryUserPtr);
+  const unsigned n = args->N;
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, n);
+  RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, n);
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] != -1) continue;
+    const Vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
+    const Vec3 dir(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
+    const float t = disk_root(*d, o, dir, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i));
+    if (t < 0.0f) continue;
+    RTCRayN_tfar(ray, n, i) = t;
+    RTCHitN_Ng_x(hit, n, i) = d->normal.x;
+    RTCHitN_Ng_y(hit, n, i) = d->normal.y;
+    RTCHitN_Ng_z(hit, n, i) = d->normal.z;
+    RTCHitN_u(hit, n, i) = 0.0f;
+    RTCHitN_v(hit, n, i) = 0.0f;
+    RTCHitN_primID(hit, n, i) = args->primID;
+    RTCHitN_geomID(hit, n, i) = args->geomID;
+    RTCHitN_instID(hit, n, i, 0) = args->context->instID[0];
+  }
+}
+
+void disk_occluded(const RTCOccludedFunctionNArguments* args) {
+  const auto* d = static_cast<const AccelDisk*>(args->geometryUserPtr);
+  const unsigned n = args->N;
+  RTCRayN* ray = args->ray;
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] != -1) continue;
+    const Vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
+    const Vec3 dir(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
+    if (disk_root(*d, o, dir, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i)) >= 0.0f) {
+      RTCRayN_tfar(ray, n, i) = -std::numeric_limits<float>::infinity();
+    }
+  }
+}
+
 uint32_t float_bits(float f) {
   uint32_t u;
   std::memcpy(&u, &f, sizeof u);
@@ -181,6 +244,17 @@ struct EmbreeAccel::Impl {
     return g;
   }
 
+  RTCGeometry disk_geometry(const AccelDisk* disk) {
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(g, 1);
+    rtcSetGeometryUserData(g, const_cast<AccelDisk*>(disk));
+    rtcSetGeometryBoundsFunction(g, disk_bounds, nullptr);
+    rtcSetGeometryIntersectFunction(g, disk_intersect);
+    rtcSetGeometryOccludedFunction(g, disk_occluded);
+    rtcCommitGeometry(g);
+    return g;
+  }
+
   void attach(RTCScene s, RTCGeometry g, uint32_t id) {
     rtcAttachGeometryByID(s, g, id);
     rtcReleaseGeometry(g);
@@ -216,6 +290,14 @@ void EmbreeAccel::add_mesh(uint32_t object, const AccelMesh& mesh) {
 
 void EmbreeAccel::add_sphere(uint32_t object, const AccelSphere* sphere) {
   m_impl->attach(m_impl->scene, m_impl->sphere_geometry(sphere), object);
+}
+
+void EmbreeAccel::add_disk(uint32_t object, const AccelDisk* disk) {
+  m_impl->attach(m_impl->scene, m_impl->disk_geometry(disk), object);
+}
+
+uint32_t EmbreeAccel::add_disk_prototype(const AccelDisk* disk) {
+  return m_impl->add_prototype(m_impl->disk_geometry(disk));
 }
 
 uint32_t EmbreeAccel::add_mesh_prototype(const AccelMesh& mesh) {

@@ -27,7 +27,9 @@ struct RenderArgs {
   int threads = 0;
   float exposure = 0.0f;
   float ray_epsilon = 0.0f;
-  std::string sampler = "stratified";
+  std::optional<std::string> sampler, filter, light_sampling;
+  std::optional<float> filter_radius;
+  std::optional<int> light_samples;
   int tile_size = 16;
   GltfOptions gltf;
   bool variance = false;
@@ -41,8 +43,6 @@ int run_render(const RenderArgs& a) {
   for (const auto& out : a.outputs) check_output_path(out);
   std::optional<Image> reference;
   if (!a.compare_reference.empty()) reference = read_image(a.compare_reference);
-  RenderOptions options;
-  if (!parse_sampler_kind(a.sampler, options.sampler)) throw UsageError(fmt::format("--sampler: unknown sampler \"{}\"", a.sampler));
 
   const auto t0 = std::chrono::steady_clock::now();
   Scene scene = a.scene.empty() ? default_scene() : load_scene(a.scene, a.gltf);
@@ -52,6 +52,14 @@ int run_render(const RenderArgs& a) {
   if (a.height) rs.height = *a.height;
   if (a.max_depth) rs.max_depth = *a.max_depth;
   if (a.seed) rs.seed = *a.seed;
+  if (a.sampler) rs.sampler = *a.sampler;
+  if (a.filter) rs.filter = *a.filter;
+  if (a.filter_radius) rs.filter_radius = *a.filter_radius;
+  if (a.light_samples) rs.light_samples = *a.light_samples;
+  if (a.light_sampling && !parse_light_sampling(*a.light_sampling, rs.light_sampling)) {
+    throw UsageError(fmt::format("--light-sampling: unknown strategy \"{}\" (expected area or solid-angle)", *a.light_sampling));
+  }
+  RenderOptions options = render_options_for(rs);
 
   AccelOptions accel;
   accel.threads = a.threads;
@@ -61,7 +69,6 @@ int run_render(const RenderArgs& a) {
   options.threads = a.threads;
   options.tile_size = a.tile_size;
   options.track_variance = a.variance || (a.compare.noise_aware && reference);
-  options.integrator.max_depth = rs.max_depth;
   options.integrator.offset.fixed_epsilon = a.ray_epsilon;
   ProgressBar bar;
   if (bar.enabled()) options.progress = [&bar](double f) { bar.update(f); };
@@ -75,6 +82,10 @@ int run_render(const RenderArgs& a) {
       {"lancer:seed", int(rs.seed)},
       {"lancer:max_depth", rs.max_depth},
       {"lancer:sampler", std::string(sampler_name(options.sampler))},
+      {"lancer:filter", std::string(filter_name(options.filter.kind))},
+      {"lancer:filter_radius", options.filter.radius},
+      {"lancer:light_samples", rs.light_samples},
+      {"lancer:light_sampling", std::string(light_sampling_name(rs.light_sampling))},
       {"lancer:ray_epsilon", a.ray_epsilon},
       {"lancer:render_time", float(result.seconds)},
   };
@@ -116,7 +127,15 @@ Command add_render_command(CLI::App& app) {
   cmd->add_option("--ray-epsilon", args->ray_epsilon,
                   "Fixed ray-origin offset in scene units (default 0: offsets from floating-point error bounds)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--sampler", args->sampler, "Pixel sampler: stratified (default) or independent");
+  cmd->add_option("--sampler", args->sampler, "Sampler: regular, stratified (default), independent or sobol")
+      ->check(CLI::IsMember({"regular", "stratified", "independent", "sobol"}));
+  cmd->add_option("--filter", args->filter, "Pixel filter: box (default), tent, gaussian or mitchell")
+      ->check(CLI::IsMember({"box", "tent", "gaussian", "mitchell"}));
+  cmd->add_option("--filter-radius", args->filter_radius, "Filter radius in pixels (default: 0.5, 1, 1.5, 2 by filter)")
+      ->check(CLI::Range(0.5f, 8.0f));
+  cmd->add_option("--light-samples", args->light_samples, "Shadow rays per area light per shading point (default 1)")
+      ->check(CLI::Range(0, 4096));
+  cmd->add_option("--light-sampling", args->light_sampling, "Area-light sampling: solid-angle (default) or area");
   cmd->add_option("--tile-size", args->tile_size, "Tile side in pixels (the image does not depend on it)")
       ->check(CLI::Range(1, 4096));
   cmd->add_option("--scene", args->gltf.scene, "glTF: the scene index to render (default: the file's default scene)")

@@ -5,6 +5,8 @@
 #include "io/json_transform.h"
 #include "lancer/core/error.h"
 #include "lancer/io/obj_reader.h"
+#include "lancer/render/filter.h"
+#include "lancer/render/sampler.h"
 
 #include <fmt/format.h>
 
@@ -50,7 +52,24 @@ struct Parser {
     s.max_depth = int(r.get_int("max_depth", s.max_depth, 0, 100000));
     s.seed = uint32_t(r.get_int("seed", s.seed, 0, 0xffffffffLL));
     s.background = r.get_color("background", s.background);
-    r.check_unused({"width", "height", "spp", "max_depth", "seed", "background"});
+    s.sampler = r.get_string("sampler", s.sampler);
+    SamplerKind sk;
+    if (!parse_sampler_kind(s.sampler, sk)) r.fail("sampler", fmt::format("unknown sampler \"{}\" (expected regular, stratified, independent or sobol)", s.sampler));
+    if (r.has("filter")) {
+      JsonObject f = r.object("filter");
+      s.filter = f.get_string("type");
+      FilterKind fk;
+      if (!parse_filter_kind(s.filter, fk)) f.fail("type", fmt::format("unknown filter \"{}\" (expected box, tent, gaussian or mitchell)", s.filter));
+      s.filter_radius = float(f.get_number("radius", 0.0));
+      if (f.has("radius") && !(s.filter_radius >= 0.5f && s.filter_radius <= 8.0f)) f.fail("radius", "expected a radius in [0.5, 8] pixels");
+      f.check_unused({"type", "radius"});
+    }
+    s.light_samples = int(r.get_int("light_samples", s.light_samples, 0, 4096));
+    if (r.has("light_sampling")) {
+      const std::string ls = r.get_string("light_sampling");
+      if (!parse_light_sampling(ls, s.light_sampling)) r.fail("light_sampling", fmt::format("unknown strategy \"{}\" (expected area or solid-angle)", ls));
+    }
+    r.check_unused({"width", "height", "spp", "max_depth", "seed", "background", "sampler", "filter", "light_samples", "light_sampling"});
   }
 
   void material(const std::string& name, JsonObject m) {
@@ -177,6 +196,18 @@ struct Parser {
       shape.geometry = uint32_t(scene.spheres.size());
       scene.spheres.push_back(sphere);
       s.check_unused({"type", "name", "material", "transform", "center", "radius"});
+    } else if (type == "disk") {
+      Disk disk;
+      disk.center = s.get_vec3("center", DVec3(0.0));
+      disk.normal = s.get_vec3("normal", DVec3(0, 0, 1));
+      if (glm::length(disk.normal) == 0.0) s.fail("normal", "has zero length");
+      disk.normal = glm::normalize(disk.normal);
+      disk.radius = s.get_number("radius", 1.0);
+      if (!(disk.radius > 0.0)) s.fail("radius", "must be > 0");
+      shape.kind = GeometryKind::Disk;
+      shape.geometry = uint32_t(scene.disks.size());
+      scene.disks.push_back(disk);
+      s.check_unused({"type", "name", "material", "transform", "center", "normal", "radius"});
     } else if (type == "quad") {
       const std::vector<Vec3> v = vec3_list(s, "vertices");
       if (v.size() != 4) s.fail("vertices", "a quad needs 4 vertices");
@@ -199,7 +230,7 @@ struct Parser {
       shape.geometry = s.has("file") ? obj_mesh(s) : add_mesh(inline_mesh(s));
       s.check_unused({"type", "name", "material", "transform", "file", "positions", "indices", "normals"});
     } else {
-      s.fail("type", fmt::format("unknown shape type \"{}\" (expected sphere, quad, box, mesh or gltf)", type));
+      s.fail("type", fmt::format("unknown shape type \"{}\" (expected sphere, disk, quad, box, mesh or gltf)", type));
     }
     scene.shapes.push_back(shape);
   }
@@ -234,10 +265,57 @@ struct Parser {
       light.direction = glm::normalize(dir);
       light.intensity = l.get_color("irradiance", Vec3(1.0f));
       l.check_unused({"type", "name", "direction", "irradiance"});
+    } else if (type == "quad" || type == "disk" || type == "sphere") {
+      area_light(l, type);
+      return;
     } else {
-      l.fail("type", fmt::format("unknown light type \"{}\" (expected point, spot or directional)", type));
+      l.fail("type", fmt::format("unknown light type \"{}\" (expected point, spot, directional, quad, disk or sphere)", type));
     }
     scene.lights.push_back(light);
+  }
+
+  /// An area light: an emissive shape with a black, non-reflecting surface, visible to camera
+  /// and specular rays, sampled by the integrator as a light.
+  void area_light(JsonObject& l, const std::string& type) {
+    Material m;
+    m.name = l.path();
+    m.albedo = Rgb(0.0f);
+    m.emission = l.get_color("radiance", Vec3(1.0f));
+    m.back_face = l.get_bool("two_sided", false) ? BackFace::Shade : BackFace::Black;
+    Shape shape;
+    shape.name = l.get_string("name", "");
+    shape.material = uint32_t(scene.materials.size());
+    scene.materials.push_back(m);
+    shape.world_from_object = read_transform(l, file);
+    if (type == "quad") {
+      const std::vector<Vec3> v = vec3_list(l, "vertices");
+      if (v.size() != 4) l.fail("vertices", "a quad needs 4 vertices");
+      if (glm::length(glm::cross(v[1] - v[0], v[3] - v[0])) == 0.0f) l.fail("vertices", "the quad has zero area");
+      shape.geometry = add_mesh(make_quad_mesh(v[0], v[1], v[2], v[3]));
+      l.check_unused({"type", "name", "radiance", "two_sided", "transform", "vertices"});
+    } else if (type == "disk") {
+      Disk disk;
+      disk.center = l.get_vec3("center", DVec3(0.0));
+      disk.normal = l.get_vec3("normal", DVec3(0, -1, 0));
+      if (glm::length(disk.normal) == 0.0) l.fail("normal", "has zero length");
+      disk.normal = glm::normalize(disk.normal);
+      disk.radius = l.get_number("radius", 1.0);
+      if (!(disk.radius > 0.0)) l.fail("radius", "must be > 0");
+      shape.kind = GeometryKind::Disk;
+      shape.geometry = uint32_t(scene.disks.size());
+      scene.disks.push_back(disk);
+      l.check_unused({"type", "name", "radiance", "two_sided", "transform", "center", "normal", "radius"});
+    } else {
+      Sphere sphere;
+      sphere.center = l.get_vec3("center", DVec3(0.0));
+      sphere.radius = l.get_number("radius", 1.0);
+      if (!(sphere.radius > 0.0)) l.fail("radius", "must be > 0");
+      shape.kind = GeometryKind::Sphere;
+      shape.geometry = uint32_t(scene.spheres.size());
+      scene.spheres.push_back(sphere);
+      l.check_unused({"type", "name", "radiance", "two_sided", "transform", "center", "radius"});
+    }
+    scene.shapes.push_back(shape);
   }
 
   template <typename F>

@@ -7,6 +7,7 @@ Film::Film(int width, int height, bool track_variance)
     : m_width(width), m_height(height), m_sum(size_t(width) * height, Rgb(0.0f)), m_weight(size_t(width) * height, 0.0f) {
   if (track_variance) {
     m_sum_sq.assign(size_t(width) * height, glm::dvec3(0.0));
+    m_sum_plain.assign(size_t(width) * height, glm::dvec3(0.0));
     m_count.assign(size_t(width) * height, 0);
   }
 }
@@ -15,7 +16,7 @@ Rgb Film::variance_of_mean(int x, int y) const {
   const size_t i = size_t(y) * m_width + x;
   const double n = m_count[i];
   if (n < 2.0) return Rgb(0.0f);
-  const glm::dvec3 mean = glm::dvec3(m_sum[i]) / n;
+  const glm::dvec3 mean = m_sum_plain[i] / n;
   const glm::dvec3 var = glm::max(glm::dvec3(0.0), (m_sum_sq[i] - n * mean * mean) / (n - 1.0));
   return Rgb(var / n);
 }

@@ -1,6 +1,7 @@
 // Tiled rendering with TBB: every pixel's samples depend only on (pixel, sample, seed).
 #include "lancer/render/renderer.h"
 
+#include "lancer/core/error.h"
 #include "lancer/scene/scene.h"
 
 #include <tbb/enumerable_thread_specific.h>
@@ -8,6 +9,7 @@
 #include <tbb/task_arena.h>
 
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <mutex>
 
@@ -22,6 +24,17 @@ struct ThreadState {
 using Clock = std::chrono::steady_clock;
 
 }  // namespace
+
+RenderOptions render_options_for(const RenderSettings& rs) {
+  RenderOptions o;
+  if (!parse_sampler_kind(rs.sampler, o.sampler)) throw UsageError("unknown sampler \"" + rs.sampler + "\"");
+  if (!parse_filter_kind(rs.filter, o.filter.kind)) throw UsageError("unknown filter \"" + rs.filter + "\"");
+  o.filter.radius = rs.filter_radius > 0.0f ? rs.filter_radius : default_filter_radius(o.filter.kind);
+  o.integrator.max_depth = rs.max_depth;
+  o.integrator.light_samples = rs.light_samples;
+  o.integrator.light_sampling = rs.light_sampling;
+  return o;
+}
 
 RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   const RenderSettings& rs = scene.render;
@@ -40,23 +53,44 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   const auto start = Clock::now();
   auto last_report = start;
 
+  const PixelFilter& filter = options.filter;
+  const bool own_pixel_only = filter.kind == FilterKind::Box && filter.radius <= 0.5f;
+  // samples of pixels this far outside a tile still reach its pixels through the filter
+  const int margin = own_pixel_only ? 0 : int(std::ceil(filter.radius - 0.5f));
+
   auto render_tile = [&](int t) {
     ThreadState& state = states.local();
     Sampler sampler(options.sampler, rs.spp, rs.seed);
     const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
     const int x1 = std::min(x0 + tile, rs.width), y1 = std::min(y0 + tile, rs.height);
-    for (int y = y0; y < y1; ++y) {
-      for (int x = x0; x < x1; ++x) {
+    // source pixels in raster order, then samples in index order: each target pixel receives its
+    // contributions in the same order whatever the tile size, so images are bit-identical
+    for (int sy = std::max(0, y0 - margin); sy < std::min(rs.height, y1 + margin); ++sy) {
+      for (int sx = std::max(0, x0 - margin); sx < std::min(rs.width, x1 + margin); ++sx) {
+        const bool inside = sx >= x0 && sx < x1 && sy >= y0 && sy < y1;
         for (int s = 0; s < rs.spp; ++s) {
-          sampler.start(x, y, s);
+          sampler.start(sx, sy, s);
           const Vec2 jitter = sampler.get_2d();
-          const Ray ray = camera.generate(float(x) + jitter.x, float(y) + jitter.y);
-          const Rgb l = integrator.li(ray, state.counts, state.stack);
-          if (is_finite(l)) {
-            out.film.add(x, y, l);
-          } else {
-            ++state.counts.nonfinite_samples;
-            out.film.add(x, y, Rgb(0.0f));
+          const float px = float(sx) + jitter.x, py = float(sy) + jitter.y;
+          Rgb l = integrator.li(camera.generate(px, py), sampler, state.counts, state.stack);
+          if (!is_finite(l)) {
+            if (inside) ++state.counts.nonfinite_samples;
+            l = Rgb(0.0f);
+          }
+          if (own_pixel_only) {
+            out.film.add(sx, sy, l);
+            continue;
+          }
+          if (inside) out.film.add_to_variance(sx, sy, l);
+          const int tx0 = std::max(x0, int(std::floor(px - filter.radius - 0.5f)));
+          const int tx1 = std::min(x1 - 1, int(std::ceil(px + filter.radius - 0.5f)));
+          const int ty0 = std::max(y0, int(std::floor(py - filter.radius - 0.5f)));
+          const int ty1 = std::min(y1 - 1, int(std::ceil(py + filter.radius - 0.5f)));
+          for (int ty = ty0; ty <= ty1; ++ty) {
+            for (int tx = tx0; tx <= tx1; ++tx) {
+              const float w = filter.eval(float(tx) + 0.5f - px, float(ty) + 0.5f - py);
+              if (w != 0.0f) out.film.add_weighted(tx, ty, l, w);
+            }
           }
         }
       }

@@ -1,9 +1,10 @@
-// Independent and correlated multi-jittered sampling (Kensler, "Correlated Multi-Jittered
-// Sampling", Pixar technical memo 13-01, 2013).
+// Samplers: regular grids, correlated multi-jittered strata (Kensler, "Correlated Multi-Jittered
+// Sampling", Pixar technical memo 13-01, 2013), independent hashing, and Owen-scrambled Sobol.
 #include "lancer/render/sampler.h"
 
 #include "lancer/core/hash.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lancer {
@@ -69,15 +70,65 @@ Vec2 cmj_2d(uint32_t s, uint32_t n, uint32_t p) {
   return Vec2(std::min(x, 0x1.fffffep-1f), std::min(y, 0x1.fffffep-1f));
 }
 
+namespace {
+
+uint32_t reverse_bits(uint32_t x) {
+  x = ((x >> 1) & 0x55555555U) | ((x & 0x55555555U) << 1);
+  x = ((x >> 2) & 0x33333333U) | ((x & 0x33333333U) << 2);
+  x = ((x >> 4) & 0x0F0F0F0FU) | ((x & 0x0F0F0F0FU) << 4);
+  x = ((x >> 8) & 0x00FF00FFU) | ((x & 0x00FF00FFU) << 8);
+  return (x >> 16) | (x << 16);
+}
+
+// Burley, "Practical Hash-based Owen Scrambling", JCGT 9(4), 2020
+uint32_t laine_karras_permutation(uint32_t x, uint32_t seed) {
+  x += seed;
+  x ^= x * 0x6c50b47cU;
+  x ^= x * 0xb82f1e52U;
+  x ^= x * 0xc7afe638U;
+  x ^= x * 0x8d22f6e6U;
+  return x;
+}
+
+uint32_t nested_uniform_scramble(uint32_t x, uint32_t seed) {
+  return reverse_bits(laine_karras_permutation(reverse_bits(x), seed));
+}
+
+// the second Sobol dimension (primitive polynomial x + 1); the first is the bit reversal
+uint32_t sobol_dimension_1(uint32_t i) {
+  uint32_t r = 0;
+  for (uint32_t v = 1U << 31; i; i >>= 1, v ^= v >> 1)
+    if (i & 1U) r ^= v;
+  return r;
+}
+
+constexpr float to_unit(uint32_t x) { return float(x >> 8) * 0x1p-24f; }
+
+}  // namespace
+
+Vec2 sobol_owen_2d(uint32_t index, uint32_t seed) {
+  index = nested_uniform_scramble(index, seed);
+  const uint32_t x = nested_uniform_scramble(reverse_bits(index), hash_combine(seed, 0));
+  const uint32_t y = nested_uniform_scramble(sobol_dimension_1(index), hash_combine(seed, 1));
+  return Vec2(to_unit(x), to_unit(y));
+}
+
 bool parse_sampler_kind(const std::string& name, SamplerKind& kind) {
-  if (name == "independent") kind = SamplerKind::Independent;
+  if (name == "regular") kind = SamplerKind::Regular;
   else if (name == "stratified") kind = SamplerKind::Stratified;
+  else if (name == "independent") kind = SamplerKind::Independent;
+  else if (name == "sobol") kind = SamplerKind::Sobol;
   else return false;
   return true;
 }
 
 const char* sampler_name(SamplerKind kind) {
-  return kind == SamplerKind::Independent ? "independent" : "stratified";
+  switch (kind) {
+    case SamplerKind::Regular: return "regular";
+    case SamplerKind::Independent: return "independent";
+    case SamplerKind::Sobol: return "sobol";
+    default: return "stratified";
+  }
 }
 
 void Sampler::start(int px, int py, int sample_index) {
@@ -86,23 +137,34 @@ void Sampler::start(int px, int py, int sample_index) {
   m_dimension = 0;
 }
 
-float Sampler::get_1d() {
-  const uint32_t dim = m_dimension++;
-  const uint32_t pattern = hash_combine(m_pixel_hash, dim);
-  if (m_kind == SamplerKind::Stratified) {
-    // stratified in 1D: a permuted stratum plus jitter
-    const uint32_t stratum = permute(m_sample, m_spp, pattern * 0x51633e2dU);
-    return std::min((float(stratum) + rand_float(m_sample, pattern)) / float(m_spp), 0x1.fffffep-1f);
+float Sampler::get_1d_at(uint32_t dimension, uint32_t sub, uint32_t count) const {
+  const uint32_t pattern = hash_combine(m_pixel_hash, 2 * dimension + 1);
+  const uint32_t n = m_spp * count, i = m_sample * count + sub;
+  switch (m_kind) {
+    case SamplerKind::Regular: return (float(permute(i, n, pattern)) + 0.5f) / float(n);
+    case SamplerKind::Stratified:
+      return std::min((float(permute(i, n, pattern * 0x51633e2dU)) + rand_float(i, pattern)) / float(n), 0x1.fffffep-1f);
+    case SamplerKind::Sobol: return to_unit(nested_uniform_scramble(reverse_bits(nested_uniform_scramble(i, pattern)), pattern ^ 0x9e3779b9U));
+    default: return unit_float(hash_combine(pattern, i));
   }
-  return unit_float(hash_combine(pattern, m_sample));
 }
 
-Vec2 Sampler::get_2d() {
-  const uint32_t dim = m_dimension;
-  m_dimension += 2;
-  const uint32_t pattern = hash_combine(m_pixel_hash, dim);
-  if (m_kind == SamplerKind::Stratified) return cmj_2d(m_sample, m_spp, pattern);
-  return Vec2(unit_float(hash_combine(pattern, m_sample)), unit_float(hash_combine(pattern ^ 0x5bd1e995U, m_sample)));
+Vec2 Sampler::get_2d_at(uint32_t dimension, uint32_t sub, uint32_t count) const {
+  const uint32_t pattern = hash_combine(m_pixel_hash, 2 * dimension);
+  const uint32_t n = m_spp * count, i = m_sample * count + sub;
+  switch (m_kind) {
+    case SamplerKind::Regular: {
+      // cell centres of an m x k grid, m*k >= n; cells visited in a per-pixel shuffled order
+      const uint32_t m = std::max(1U, uint32_t(std::ceil(std::sqrt(float(n)))));
+      const uint32_t k = (n + m - 1) / m;
+      const uint32_t c = permute(i, n, pattern);
+      return Vec2((float(c % m) + 0.5f) / float(m), (float(c / m) + 0.5f) / float(k));
+    }
+    case SamplerKind::Stratified: return cmj_2d(i, n, pattern);
+    case SamplerKind::Sobol: return sobol_owen_2d(i, pattern);
+    default:
+      return Vec2(unit_float(hash_combine(pattern, i)), unit_float(hash_combine(pattern ^ 0x5bd1e995U, i)));
+  }
 }
 
 }  // namespace lancer

@@ -7,6 +7,7 @@
 #include "lancer/render/optics.h"
 #include "lancer/scene/scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lancer {
@@ -36,7 +37,7 @@ void WhittedIntegrator::push(std::vector<PendingRay>& stack, const PendingRay& p
   stack.push_back({ray, weight, parent.depth + depth_step, type, media});
 }
 
-Rgb WhittedIntegrator::li(const Ray& camera_ray, RayCounts& counts, std::vector<PendingRay>& stack) const {
+Rgb WhittedIntegrator::li(const Ray& camera_ray, Sampler& sampler, RayCounts& counts, std::vector<PendingRay>& stack) const {
   Rgb radiance(0.0f);
   stack.clear();
   stack.push_back({camera_ray, Rgb(1.0f), 0, RayType::Camera, {}});
@@ -66,13 +67,13 @@ Rgb WhittedIntegrator::li(const Ray& camera_ray, RayCounts& counts, std::vector<
     }
     const Material& m = m_scene.materials[si.material];
     const Vec3 wo = -glm::normalize(pr.ray.d);
-    shade(pr, si, m, wo, radiance, counts, stack);
+    shade(pr, si, m, wo, sampler, radiance, counts, stack);
   }
   return radiance;
 }
 
 void WhittedIntegrator::shade(const PendingRay& pr, SurfaceInteraction& si, const Material& m, const Vec3& wo,
-                              Rgb& radiance, RayCounts& counts, std::vector<PendingRay>& stack) const {
+                              Sampler& sampler, Rgb& radiance, RayCounts& counts, std::vector<PendingRay>& stack) const {
   const bool front = glm::dot(si.ng, wo) > 0.0f;
   const bool interface = is_interface(m);
   if (!front && !interface && m.back_face == BackFace::Cull) {
@@ -99,7 +100,7 @@ void WhittedIntegrator::shade(const PendingRay& pr, SurfaceInteraction& si, cons
         // the opaque remainder of a partly transmissive surface, lit from the side of wo
         SurfaceInteraction lit = si;
         if (!front) lit.ng = -lit.ng, lit.ns = -lit.ns;
-        radiance += pr.weight * direct_light(lit, counts, [&](const Vec3& wi) { return gltf_brdf_cos(p, lit.ns, wo, wi); });
+        radiance += pr.weight * direct_light(lit, sampler, counts, [&](const Vec3& wi) { return gltf_brdf_cos(p, lit.ns, wo, wi); });
       }
     }
     if (pr.depth < m_options.max_depth) scatter_interface(pr, si, wo, w, stack);
@@ -118,7 +119,7 @@ void WhittedIntegrator::shade(const PendingRay& pr, SurfaceInteraction& si, cons
       Rgb albedo = m.albedo;
       if (m.albedo_texture >= 0) albedo *= Rgb(eval_texture(m_scene.textures[size_t(m.albedo_texture)], si.uv));
       const bool highlight = m.exponent > 0.0f && max_component(m.specular) > 0.0f;
-      radiance += pr.weight * direct_light(si, counts, [&](const Vec3& wi) {
+      radiance += pr.weight * direct_light(si, sampler, counts, [&](const Vec3& wi) {
         Rgb f = albedo * inv_pi;
         if (highlight) {
           // normalised Blinn-Phong: (e + 8) / (8 pi) (n.h)^e keeps the lobe's energy bounded
@@ -138,7 +139,7 @@ void WhittedIntegrator::shade(const PendingRay& pr, SurfaceInteraction& si, cons
       break;
     case MaterialKind::Pbr: {
       const PbrPoint p = resolve_pbr(m, m_scene.textures, si.uv);
-      radiance += pr.weight * direct_light(si, counts, [&](const Vec3& wi) { return gltf_brdf_cos(p, si.ns, wo, wi); });
+      radiance += pr.weight * direct_light(si, sampler, counts, [&](const Vec3& wi) { return gltf_brdf_cos(p, si.ns, wo, wi); });
       if (p.roughness < smooth_roughness && can_bounce) {
         const float cos_o = std::max(0.0f, glm::dot(si.ns, wo));
         const Rgb f = (1.0f - p.metallic) * p.specular * dielectric_fresnel(p, cos_o) +
@@ -153,8 +154,60 @@ void WhittedIntegrator::shade(const PendingRay& pr, SurfaceInteraction& si, cons
 }
 
 template <typename BrdfCos>
-Rgb WhittedIntegrator::direct_light(const SurfaceInteraction& si, RayCounts& counts, const BrdfCos& brdf_cos) const {
+Rgb WhittedIntegrator::emitter_light(const SurfaceInteraction& si, const Emitter& e, float pick_pdf, float u_pick,
+                                     uint32_t dim, uint32_t j, uint32_t n, Sampler& sampler, RayCounts& counts,
+                                     const BrdfCos& brdf_cos) const {
+  EmitterSample ls;
+  if (!sample_emitter(e, m_scene.textures, si.p, sampler.get_2d_at(dim, j, n), u_pick, m_options.light_sampling, ls)) {
+    return Rgb(0.0f);
+  }
+  if (glm::dot(si.ns, ls.wi) <= 0.0f || glm::dot(si.ng, ls.wi) <= 0.0f) return Rgb(0.0f);
+  const Rgb f = brdf_cos(ls.wi);
+  if (max_component(f) <= 0.0f) return Rgb(0.0f);
+  // the shadow ray joins two offset points: off the shading point and off the light sample
+  SurfaceInteraction light_point;
+  light_point.p = ls.p;
+  light_point.p_error = ls.p_error;
+  light_point.ng = ls.n;
+  const Vec3 target = offset_ray_origin(light_point, si.p - ls.p, m_options.offset);
+  ++counts.shadow;
+  if (m_scene.occluded(spawn_ray_to(si, target, m_options.offset))) return Rgb(0.0f);
+  return f * ls.radiance / (ls.pdf * pick_pdf);
+}
+
+template <typename BrdfCos>
+Rgb WhittedIntegrator::direct_light(const SurfaceInteraction& si, Sampler& sampler, RayCounts& counts,
+                                    const BrdfCos& brdf_cos) const {
   Rgb sum(0.0f);
+  const std::vector<Emitter>& emitters = m_scene.emitters();
+  if (!emitters.empty() && m_options.light_samples > 0) {
+    const uint32_t n = uint32_t(m_options.light_samples);
+    const uint32_t dim = sampler.next_dimension(), dim_pick = sampler.next_dimension();
+    if (emitters.size() <= size_t(m_options.max_separate_emitters)) {
+      // every light gets n samples, stratified over it (a separate pattern per light)
+      for (size_t k = 0; k < emitters.size(); ++k) {
+        const uint32_t dk = k == 0 ? dim : sampler.next_dimension();
+        Rgb light(0.0f);
+        for (uint32_t j = 0; j < n; ++j) {
+          light += emitter_light(si, emitters[k], 1.0f, sampler.get_1d_at(dim_pick, j, n), dk, j, n, sampler, counts, brdf_cos);
+        }
+        sum += light / float(n);
+      }
+    } else {
+      // n samples in total; each picks a light by power
+      const std::vector<float>& cdf = m_scene.emitter_power_cdf();
+      Rgb light(0.0f);
+      for (uint32_t j = 0; j < n; ++j) {
+        const float u = sampler.get_1d_at(dim_pick, j, n);
+        const size_t k = std::min(size_t(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin()), emitters.size() - 1);
+        const float pick = cdf[k] - (k ? cdf[k - 1] : 0.0f);
+        // reuse u within the chosen light's CDF interval for the triangle choice
+        const float u_within = std::clamp((u - (k ? cdf[k - 1] : 0.0f)) / pick, 0.0f, 0x1.fffffep-1f);
+        light += emitter_light(si, emitters[k], pick, u_within, dim, j, n, sampler, counts, brdf_cos);
+      }
+      sum += light / float(n);
+    }
+  }
   for (const RenderLight& light : m_scene.render_lights()) {
     const LightSample ls = sample_light(light, si.p);
     if (glm::dot(si.ns, ls.wi) <= 0.0f || glm::dot(si.ng, ls.wi) <= 0.0f || max_component(ls.irradiance) <= 0.0f) continue;

@@ -42,7 +42,10 @@ struct Scene::Compiled {
   DVec3 origin{0.0};
   std::deque<CompiledMesh> meshes;   // stable addresses (Embree shares the buffers)
   std::deque<AlphaCoverage> alpha;
-  std::vector<AccelSphere> spheres;  // stable addresses: reserved before use
+  std::deque<AccelSphere> spheres;  // stable addresses (Embree callbacks read them)
+  std::deque<AccelDisk> disks;
+  std::vector<Emitter> emitters;
+  std::vector<float> emitter_cdf;
   std::vector<CompiledObject> objects;
   std::vector<RenderLight> lights;
   CameraRays camera;

@@ -4,6 +4,7 @@
 #include "scene/compiled_scene.h"
 
 #include "lancer/core/hash.h"
+#include "lancer/core/log.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -108,11 +109,19 @@ SceneSummary Scene::summary() const {
   s.materials = materials.size();
   std::vector<int> uses(meshes.size(), 0);
   for (const Shape& shape : shapes) {
+    if (materials[shape.material].emits()) ++s.emitters;
     if (shape.kind == GeometryKind::Mesh) {
       ++uses[shape.geometry];
       const TriangleMesh& mesh = meshes[shape.geometry];
       s.triangles += mesh.triangle_count();
       for (const Vec3& p : mesh.positions) s.bounds.extend(DVec3(shape.world_from_object * glm::dvec4(DVec3(p), 1.0)));
+    } else if (shape.kind == GeometryKind::Disk) {
+      ++s.disks;
+      const Disk& d = disks[shape.geometry];
+      for (int corner = 0; corner < 8; ++corner) {
+        const DVec3 o(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
+        s.bounds.extend(DVec3(shape.world_from_object * glm::dvec4(d.center + d.radius * o, 1.0)));
+      }
     } else {
       ++s.spheres;
       const Sphere& sp = spheres[shape.geometry];
@@ -140,7 +149,6 @@ void Scene::commit(const AccelOptions& options) {
     if (shape.kind == GeometryKind::Mesh) ++uses[shape.geometry];
     else ++sphere_count;
   }
-  c->spheres.reserve(sphere_count);
   // prototypes per (mesh, alpha-tested material or -1): coverage belongs to the geometry
   std::map<std::pair<uint32_t, int>, std::pair<uint32_t, uint32_t>> prototypes;  // -> (accel prototype, compiled mesh)
   auto alpha_test = [&](const CompiledMesh& mesh, uint32_t material) -> const AlphaTest* {
@@ -182,7 +190,7 @@ void Scene::commit(const AccelOptions& options) {
         column_major_3x4(object.render_from_object, xfm);
         c->accel.add_instance(id, it->second.first, xfm);
       }
-    } else {
+    } else if (shape.kind == GeometryKind::Sphere) {
       const Sphere& sphere = spheres[shape.geometry];
       double scale = 1.0;
       object.geometry = uint32_t(c->spheres.size());
@@ -197,10 +205,27 @@ void Scene::commit(const AccelOptions& options) {
         column_major_3x4(object.render_from_object, xfm);
         c->accel.add_instance(id, c->accel.add_sphere_prototype(&c->spheres.back()), xfm);
       }
+    } else {
+      const Disk& disk = disks[shape.geometry];
+      double scale = 1.0;
+      object.geometry = uint32_t(c->disks.size());
+      if (is_similarity(m, scale)) {
+        const DVec3 center(m * glm::dvec4(disk.center, 1.0));
+        const DVec3 normal = glm::normalize(glm::transpose(glm::inverse(glm::dmat3(m))) * disk.normal);
+        c->disks.push_back({Vec3(center), Vec3(normal), float(disk.radius * scale)});
+        c->accel.add_disk(id, &c->disks.back());
+      } else {
+        c->disks.push_back({Vec3(disk.center), Vec3(glm::normalize(disk.normal)), float(disk.radius)});
+        set_instance_transform(object, m);
+        float xfm[12];
+        column_major_3x4(object.render_from_object, xfm);
+        c->accel.add_instance(id, c->accel.add_disk_prototype(&c->disks.back()), xfm);
+      }
     }
     c->objects.push_back(object);
   }
   c->accel.commit();
+  build_emitters(*c, render_from_world);
 
   for (const Light& light : lights) {
     RenderLight r;
@@ -217,8 +242,71 @@ void Scene::commit(const AccelOptions& options) {
   m_compiled = std::move(c);
 }
 
+void Scene::build_emitters(Compiled& c, const DMat4& render_from_world) const {
+  for (uint32_t id = 0; id < shapes.size(); ++id) {
+    const Shape& shape = shapes[id];
+    const Material& mat = materials[shape.material];
+    if (!mat.emits()) continue;
+    const CompiledObject& object = c.objects[id];
+    Emitter e;
+    e.radiance = mat.emission;
+    e.texture = mat.emission_texture;
+    e.two_sided = mat.back_face == BackFace::Shade;
+    e.object = id;
+    if (shape.kind != GeometryKind::Mesh && object.instanced) {
+      warn_once("emitter-ellipsoid", "an emissive sphere or disk under a non-uniform scale is visible but not sampled as a light");
+      continue;
+    }
+    if (shape.kind == GeometryKind::Sphere) {
+      e.kind = EmitterKind::Sphere;
+      e.center = c.spheres[object.geometry].center;
+      e.radius = c.spheres[object.geometry].radius;
+    } else if (shape.kind == GeometryKind::Disk) {
+      e.kind = EmitterKind::Disk;
+      e.center = c.disks[object.geometry].center;
+      e.normal = c.disks[object.geometry].normal;
+      e.radius = c.disks[object.geometry].radius;
+    } else {
+      const TriangleMesh& mesh = meshes[shape.geometry];
+      const DMat4 m = render_from_world * shape.world_from_object;
+      const bool mirrored = glm::determinant(glm::dmat3(m)) < 0.0;
+      auto at = [&](uint32_t i) { return DVec3(m * glm::dvec4(DVec3(mesh.positions[i]), 1.0)); };
+      const bool quad = mesh.positions.size() == 4 && mesh.indices == std::vector<uint32_t>{0, 1, 2, 0, 2, 3};
+      if (quad) {
+        const DVec3 p0 = at(0), eu = at(1) - p0, ev = at(3) - p0;
+        const bool parallelogram = glm::length(at(2) - (at(1) + ev)) <= 1e-9 * (glm::length(eu) + glm::length(ev));
+        if (parallelogram && std::abs(glm::dot(eu, ev)) <= 1e-6 * glm::length(eu) * glm::length(ev)) {
+          e.kind = EmitterKind::Rectangle;
+          e.corner = Vec3(p0);
+          e.edge_u = Vec3(mirrored ? ev : eu);
+          e.edge_v = Vec3(mirrored ? eu : ev);
+        }
+      }
+      if (e.kind != EmitterKind::Rectangle || !quad) {
+        e.kind = EmitterKind::Triangles;
+        for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+          uint32_t a = mesh.indices[i], b = mesh.indices[i + 1], cc = mesh.indices[i + 2];
+          if (mirrored) std::swap(b, cc);
+          EmitterTriangle t{Vec3(at(a)), Vec3(at(b)), Vec3(at(cc))};
+          if (!mesh.uvs.empty()) t.uv0 = mesh.uvs[a], t.uv1 = mesh.uvs[b], t.uv2 = mesh.uvs[cc];
+          if (glm::length(glm::cross(t.p1 - t.p0, t.p2 - t.p0)) > 0.0f) e.triangles.push_back(t);
+        }
+        if (e.triangles.empty()) continue;
+      }
+    }
+    prepare_emitter(e);
+    if (e.area > 0.0f && e.power > 0.0f) c.emitters.push_back(std::move(e));
+  }
+  double total = 0.0;
+  for (const Emitter& e : c.emitters) total += e.power;
+  double run = 0.0;
+  for (const Emitter& e : c.emitters) c.emitter_cdf.push_back(float((run += e.power) / total));
+}
+
 DVec3 Scene::render_origin() const { return m_compiled->origin; }
 const std::vector<RenderLight>& Scene::render_lights() const { return m_compiled->lights; }
+const std::vector<Emitter>& Scene::emitters() const { return m_compiled->emitters; }
+const std::vector<float>& Scene::emitter_power_cdf() const { return m_compiled->emitter_cdf; }
 const CameraRays& Scene::camera_rays() const { return m_compiled->camera; }
 bool Scene::occluded(const Ray& ray) const { return m_compiled->accel.occluded(ray); }
 

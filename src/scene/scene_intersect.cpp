@@ -46,6 +46,20 @@ void sphere_point(const AccelSphere& s, const Vec3& p_approx, SurfaceInteraction
   si.uv = Vec2(0.5f + phi * (0.5f * inv_pi), std::acos(glm::clamp(n.y, -1.0f, 1.0f)) * inv_pi);
 }
 
+/// Point on a disk, projected onto its plane.
+void disk_point(const AccelDisk& d, const Vec3& p_approx, SurfaceInteraction& si) {
+  const Vec3 r = p_approx - d.center;
+  const Vec3 in_plane = r - glm::dot(r, d.normal) * d.normal;
+  si.p = d.center + in_plane;
+  si.p_error = gamma_bound(6) * (glm::abs(d.center) + glm::abs(in_plane) + Vec3(d.radius * 1e-7f));
+  si.ng = d.normal;
+  si.ns = d.normal;
+  Vec3 t, b;
+  orthonormal_basis(d.normal, t, b);
+  const float phi = std::atan2(glm::dot(in_plane, b), glm::dot(in_plane, t));
+  si.uv = Vec2(glm::length(in_plane) / d.radius, phi < 0.0f ? phi * (0.5f * inv_pi) + 1.0f : phi * (0.5f * inv_pi));
+}
+
 /// Moves an object-space interaction to render space, growing the error bound (pbrt-v3 2.8.5).
 void to_render_space(const CompiledObject& o, SurfaceInteraction& si) {
   const Mat4& m = o.render_from_object;
@@ -73,7 +87,8 @@ bool Scene::intersect(const Ray& ray, SurfaceInteraction& si) const {
   } else {
     Vec3 p = ray.at(hit.t);
     if (object.instanced) p = Vec3(object.object_from_render * Vec4(p, 1.0f));
-    sphere_point(m_compiled->spheres[object.geometry], p, si);
+    if (object.kind == GeometryKind::Sphere) sphere_point(m_compiled->spheres[object.geometry], p, si);
+    else disk_point(m_compiled->disks[object.geometry], p, si);
   }
   if (object.instanced) to_render_space(object, si);
   return true;

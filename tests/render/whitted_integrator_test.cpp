@@ -27,6 +27,7 @@ TEST(WhittedIntegrator, PointLightOverDiffusePlaneMatchesClosedForm) {
   const WhittedIntegrator integrator(scene, {});
   RayCounts counts;
   std::vector<PendingRay> stack;
+  Sampler sampler(SamplerKind::Independent, 1, 0);
   int checked = 0;
   for (double x = -3.0; x <= 3.0; x += 0.5) {
     for (double z = -3.0; z <= 3.0; z += 0.75) {
@@ -34,7 +35,7 @@ TEST(WhittedIntegrator, PointLightOverDiffusePlaneMatchesClosedForm) {
       Ray ray;  // render space: the camera sits at the origin
       ray.o = Vec3(0.0f);
       ray.d = Vec3(glm::normalize(target - eye));
-      const Rgb l = integrator.li(ray, counts, stack);
+      const Rgb l = integrator.li(ray, sampler, counts, stack);
       SurfaceInteraction si;
       ASSERT_TRUE(scene.intersect(ray, si));
       const DVec3 p = DVec3(si.p) + scene.render_origin();
@@ -74,10 +75,11 @@ TEST(WhittedIntegrator, BlockerCastsAFullShadow) {
   const WhittedIntegrator integrator(scene, {});
   RayCounts counts;
   std::vector<PendingRay> stack;
+  Sampler sampler(SamplerKind::Independent, 1, 0);
   auto radiance_at = [&](const DVec3& target) {
     Ray ray;
     ray.d = Vec3(glm::normalize(target - eye));
-    return integrator.li(ray, counts, stack).r;
+    return integrator.li(ray, sampler, counts, stack).r;
   };
   // under the sphere's shadow (the ray from the eye passes by the sphere's side)
   EXPECT_EQ(radiance_at(DVec3(0.5, 0.0, 0.05)) > 0.0f, true);  // outside the umbra: lit
@@ -106,9 +108,10 @@ TEST(WhittedIntegrator, TwoFacingMirrorsAtDepth1000DoNotOverflow) {
   const WhittedIntegrator integrator(scene, options);
   RayCounts counts;
   std::vector<PendingRay> stack;
+  Sampler sampler(SamplerKind::Independent, 1, 0);
   Ray ray;
   ray.d = Vec3(0, 0, -1);
-  const Rgb l = integrator.li(ray, counts, stack);
+  const Rgb l = integrator.li(ray, sampler, counts, stack);
   EXPECT_EQ(counts.reflection, 1000u);  // the path ends at max depth, black (no light)
   EXPECT_EQ(l, Rgb(0.0f));
   EXPECT_TRUE(is_finite(l));

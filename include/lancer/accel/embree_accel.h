@@ -31,6 +31,13 @@ struct AccelSphere {
   float radius = 1.0f;
 };
 
+/// An analytic disk (centre, unit normal, radius); its address must stay valid.
+struct AccelDisk {
+  Vec3 center{0.0f};
+  Vec3 normal{0.0f, 0.0f, 1.0f};
+  float radius = 1.0f;
+};
+
 /// Closest hit: `object` is the top-level id passed to add_*; u, v are Embree's barycentrics.
 struct RawHit {
   float t = 0.0f;
@@ -58,10 +65,12 @@ class EmbreeAccel {
   /// Top-level geometry, already in render space.
   void add_mesh(uint32_t object, const AccelMesh& mesh);
   void add_sphere(uint32_t object, const AccelSphere* sphere);
+  void add_disk(uint32_t object, const AccelDisk* disk);
 
   /// A prototype is built once in its own BVH and placed by add_instance.
   uint32_t add_mesh_prototype(const AccelMesh& mesh);
   uint32_t add_sphere_prototype(const AccelSphere* sphere);
+  uint32_t add_disk_prototype(const AccelDisk* disk);
   /// render_from_object is a column-major 3x4 affine matrix (12 floats).
   void add_instance(uint32_t object, uint32_t prototype, const float* render_from_object);
 

@@ -18,14 +18,26 @@ class Film {
   int height() const { return m_height; }
   bool tracks_variance() const { return !m_sum_sq.empty(); }
 
-  void add(int x, int y, const Rgb& radiance, float weight = 1.0f) {
+  /// A sample of pixel (x, y) with box-filter weight 1 (also counted for the variance).
+  void add(int x, int y, const Rgb& radiance) {
+    add_weighted(x, y, radiance, 1.0f);
+    add_to_variance(x, y, radiance);
+  }
+
+  /// A filtered contribution to pixel (x, y).
+  void add_weighted(int x, int y, const Rgb& radiance, float weight) {
     const size_t i = size_t(y) * m_width + x;
     m_sum[i] += weight * radiance;
     m_weight[i] += weight;
-    if (!m_sum_sq.empty()) {
-      m_sum_sq[i] += glm::dvec3(radiance) * glm::dvec3(radiance);
-      ++m_count[i];
-    }
+  }
+
+  /// A sample taken inside pixel (x, y), for the variance estimate (unfiltered).
+  void add_to_variance(int x, int y, const Rgb& radiance) {
+    if (m_sum_sq.empty()) return;
+    const size_t i = size_t(y) * m_width + x;
+    m_sum_sq[i] += glm::dvec3(radiance) * glm::dvec3(radiance);
+    m_sum_plain[i] += glm::dvec3(radiance);
+    ++m_count[i];
   }
 
   /// Reconstructed pixel value (weighted mean), black where nothing was added.
@@ -49,6 +61,7 @@ class Film {
   std::vector<Rgb> m_sum;
   std::vector<float> m_weight;
   std::vector<glm::dvec3> m_sum_sq;  // only with track_variance
+  std::vector<glm::dvec3> m_sum_plain;
   std::vector<uint32_t> m_count;
 };
 

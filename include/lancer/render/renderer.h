@@ -2,9 +2,11 @@
 #pragma once
 
 #include "lancer/render/film.h"
+#include "lancer/render/filter.h"
 #include "lancer/render/ray_counts.h"
 #include "lancer/render/sampler.h"
 #include "lancer/render/whitted_integrator.h"
+#include "lancer/scene/render_settings.h"
 
 #include <functional>
 
@@ -16,6 +18,7 @@ struct RenderOptions {
   int threads = 0;     // 0 = all cores
   int tile_size = 16;  // pixels per tile side; the image does not depend on it
   SamplerKind sampler = SamplerKind::Stratified;
+  PixelFilter filter;           // box of radius 0.5 = each sample counts for its own pixel only
   bool track_variance = false;  // the film also estimates each pixel's variance of the mean
   IntegratorOptions integrator;
   /// Called with the fraction done, at most every 100 ms, from one thread at a time.
@@ -27,6 +30,10 @@ struct RenderOutput {
   RayCounts counts;
   double seconds = 0.0;
 };
+
+/// The options a scene's render settings ask for (sampler, filter, depth, light sampling);
+/// throws UsageError for an unknown sampler or filter name.
+RenderOptions render_options_for(const RenderSettings& settings);
 
 /// Renders scene (committed) with its render settings; bit-identical for any threads/tile_size.
 RenderOutput render_image(const Scene& scene, const RenderOptions& options);

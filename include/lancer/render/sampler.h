@@ -9,22 +9,32 @@
 namespace lancer {
 
 enum class SamplerKind : uint8_t {
+  Regular,      // cell centres of a grid (the classic "echantillonnage regulier")
+  Stratified,   // jittered strata: correlated multi-jittered (Kensler 2013), any sample count
   Independent,  // uniform random in every dimension
-  Stratified,   // correlated multi-jittered (Kensler 2013): stratified for any sample count
+  Sobol,        // Owen-scrambled, shuffled Sobol (0,2)-sequence pairs (Burley 2020)
 };
 
-/// Parses "independent" / "stratified"; false for anything else.
+/// Parses "regular" / "stratified" / "independent" / "sobol"; false for anything else.
 bool parse_sampler_kind(const std::string& name, SamplerKind& kind);
 const char* sampler_name(SamplerKind kind);
 
-/// One sample of one pixel; each call of get_* moves to the next, decorrelated dimension.
+/// One sample of one pixel. Each dimension (pixel position, lens, time, light, lobe, ...) is a
+/// separate, decorrelated pattern over the pixel's samples; a dimension may hold `count`
+/// sub-samples per pixel sample (e.g. N light samples), stratified together over spp x count.
 class Sampler {
  public:
   Sampler(SamplerKind kind, int spp, uint32_t seed) : m_kind(kind), m_spp(uint32_t(spp)), m_seed(seed) {}
 
   void start(int px, int py, int sample_index);
-  float get_1d();
-  Vec2 get_2d();
+  /// The next dimension's id; draw from it with get_*_at.
+  uint32_t next_dimension() { return m_dimension++; }
+  float get_1d_at(uint32_t dimension, uint32_t sub = 0, uint32_t count = 1) const;
+  Vec2 get_2d_at(uint32_t dimension, uint32_t sub = 0, uint32_t count = 1) const;
+  float get_1d() { return get_1d_at(next_dimension()); }
+  Vec2 get_2d() { return get_2d_at(next_dimension()); }
+
+  SamplerKind kind() const { return m_kind; }
 
  private:
   SamplerKind m_kind;
@@ -37,5 +47,8 @@ class Sampler {
 
 /// Kensler's correlated multi-jittered point s of n in [0,1)^2 for pattern p.
 Vec2 cmj_2d(uint32_t s, uint32_t n, uint32_t p);
+
+/// Point `index` of the Owen-scrambled Sobol (0,2) sequence for seed.
+Vec2 sobol_owen_2d(uint32_t index, uint32_t seed);
 
 }  // namespace lancer

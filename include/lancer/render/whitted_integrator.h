@@ -6,6 +6,8 @@
 #include "lancer/render/medium_stack.h"
 #include "lancer/render/ray_counts.h"
 #include "lancer/render/ray_offset.h"
+#include "lancer/render/sampler.h"
+#include "lancer/scene/emitter.h"
 
 #include <cstdint>
 #include <vector>
@@ -20,6 +22,9 @@ struct IntegratorOptions {
   int max_depth = 8;          // specular bounces; primary ray = depth 0
   float min_weight = 1e-4f;   // rays whose path weight falls below this are not traced
   OffsetPolicy offset;
+  int light_samples = 1;      // shadow rays per area light per shading point, stratified over the light
+  LightSampling light_sampling = LightSampling::SolidAngle;
+  int max_separate_emitters = 8;  // with more area lights, light_samples in total, lights chosen by power
 };
 
 enum class RayType : uint8_t { Camera, Reflection, Refraction };
@@ -47,13 +52,16 @@ class WhittedIntegrator {
 
   /// Radiance along a camera ray. `stack` is scratch space reused across calls (no recursion:
   /// any max_depth is safe for the thread's stack).
-  Rgb li(const Ray& ray, RayCounts& counts, std::vector<PendingRay>& stack) const;
+  Rgb li(const Ray& ray, Sampler& sampler, RayCounts& counts, std::vector<PendingRay>& stack) const;
 
  private:
-  void shade(const PendingRay& pr, SurfaceInteraction& si, const Material& m, const Vec3& wo, Rgb& radiance,
-             RayCounts& counts, std::vector<PendingRay>& stack) const;
+  void shade(const PendingRay& pr, SurfaceInteraction& si, const Material& m, const Vec3& wo, Sampler& sampler,
+             Rgb& radiance, RayCounts& counts, std::vector<PendingRay>& stack) const;
   template <typename BrdfCos>
-  Rgb direct_light(const SurfaceInteraction& si, RayCounts& counts, const BrdfCos& brdf_cos) const;
+  Rgb direct_light(const SurfaceInteraction& si, Sampler& sampler, RayCounts& counts, const BrdfCos& brdf_cos) const;
+  template <typename BrdfCos>
+  Rgb emitter_light(const SurfaceInteraction& si, const Emitter& e, float pick_pdf, float u_pick_base, uint32_t dim,
+                    uint32_t j, uint32_t n, Sampler& sampler, RayCounts& counts, const BrdfCos& brdf_cos) const;
   void scatter_interface(const PendingRay& in, const SurfaceInteraction& si, const Vec3& wo, const InterfaceWeights& w,
                          std::vector<PendingRay>& stack) const;
   void push(std::vector<PendingRay>& stack, const PendingRay& parent, RayType type, const Ray& ray,

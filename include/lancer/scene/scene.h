@@ -4,6 +4,7 @@
 #include "lancer/accel/embree_accel.h"
 #include "lancer/core/ray.h"
 #include "lancer/scene/camera.h"
+#include "lancer/scene/emitter.h"
 #include "lancer/scene/interaction.h"
 #include "lancer/scene/light.h"
 #include "lancer/scene/material.h"
@@ -32,6 +33,8 @@ struct SceneSummary {
   size_t triangles = 0;  // with instancing expanded
   size_t unique_triangles = 0;
   size_t spheres = 0;
+  size_t disks = 0;
+  size_t emitters = 0;  // shapes whose material emits (area lights)
   size_t instanced_shapes = 0;
   size_t lights = 0;
   size_t materials = 0;
@@ -52,6 +55,7 @@ class Scene {
   std::vector<Light> lights;
   std::vector<TriangleMesh> meshes;
   std::vector<Sphere> spheres;
+  std::vector<Disk> disks;
   std::vector<Shape> shapes;
   Camera camera;
   RenderSettings render;
@@ -66,12 +70,15 @@ class Scene {
   // after commit
   DVec3 render_origin() const;  // world position of the render-space origin
   const std::vector<RenderLight>& render_lights() const;
+  const std::vector<Emitter>& emitters() const;  // area lights: every shape whose material emits
+  const std::vector<float>& emitter_power_cdf() const;  // cumulative emitter power, normalised
   const CameraRays& camera_rays() const;
   bool intersect(const Ray& ray, SurfaceInteraction& si) const;
   bool occluded(const Ray& ray) const;
 
  private:
   struct Compiled;
+  void build_emitters(Compiled& c, const DMat4& render_from_world) const;
   std::unique_ptr<Compiled> m_compiled;
 };
 

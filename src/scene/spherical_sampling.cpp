@@ -1,0 +1,105 @@
+// Solid-angle sampling of rectangles, triangles and spheres.
+#include "lancer/scene/spherical_sampling.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lancer {
+
+SphericalRectangle::SphericalRectangle(const Vec3& s, const Vec3& ex, const Vec3& ey, const Vec3& origin) : o(origin) {
+  ex_length = glm::length(ex);
+  ey_length = glm::length(ey);
+  x = ex / ex_length;
+  y = ey / ey_length;
+  z = glm::cross(x, y);
+  const Vec3 d = s - o;
+  z0 = glm::dot(d, z);
+  if (z0 > 0.0f) {  // z points away from the rectangle
+    z = -z;
+    z0 = -z0;
+  }
+  z0sq = z0 * z0;
+  x0 = glm::dot(d, x);
+  y0 = glm::dot(d, y);
+  x1 = x0 + ex_length;
+  y1 = y0 + ey_length;
+  y0sq = y0 * y0;
+  y1sq = y1 * y1;
+  const Vec3 v00(x0, y0, z0), v01(x0, y1, z0), v10(x1, y0, z0), v11(x1, y1, z0);
+  const Vec3 n0 = glm::normalize(glm::cross(v00, v10));
+  const Vec3 n1 = glm::normalize(glm::cross(v10, v11));
+  const Vec3 n2 = glm::normalize(glm::cross(v11, v01));
+  const Vec3 n3 = glm::normalize(glm::cross(v01, v00));
+  const float g0 = std::acos(std::clamp(-glm::dot(n0, n1), -1.0f, 1.0f));
+  const float g1 = std::acos(std::clamp(-glm::dot(n1, n2), -1.0f, 1.0f));
+  const float g2 = std::acos(std::clamp(-glm::dot(n2, n3), -1.0f, 1.0f));
+  const float g3 = std::acos(std::clamp(-glm::dot(n3, n0), -1.0f, 1.0f));
+  b0 = n0.z;
+  b1 = n2.z;
+  b0sq = b0 * b0;
+  k = 2.0f * pi - g2 - g3;
+  solid_angle = std::max(0.0f, g0 + g1 - k);
+}
+
+Vec2 SphericalRectangle::sample(float u, float v) const {
+  // 1. the x coordinate from the sub-area u * S
+  const float au = u * solid_angle + k;
+  const float fu = (std::cos(au) * b0 - b1) / std::sin(au);
+  float cu = std::copysign(1.0f, fu) / std::sqrt(fu * fu + b0sq);
+  cu = std::clamp(cu, -1.0f, 1.0f);
+  float xu = -(cu * z0) / std::max(std::sqrt(1.0f - cu * cu), 1e-12f);
+  xu = std::clamp(xu, x0, x1);
+  // 2. the y coordinate, linear in h = y / |(xu, y, z0)|
+  const float d = std::sqrt(xu * xu + z0sq);
+  const float h0 = y0 / std::sqrt(d * d + y0sq), h1 = y1 / std::sqrt(d * d + y1sq);
+  const float hv = h0 + v * (h1 - h0), hv2 = hv * hv;
+  const float yv = hv2 < 1.0f - 1e-6f ? (hv * d) / std::sqrt(1.0f - hv2) : y1;
+  return Vec2(std::clamp((xu - x0) / ex_length, 0.0f, 1.0f), std::clamp((yv - y0) / ey_length, 0.0f, 1.0f));
+}
+
+float spherical_triangle_solid_angle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& o) {
+  const Vec3 ra = glm::normalize(a - o), rb = glm::normalize(b - o), rc = glm::normalize(c - o);
+  const float num = std::abs(glm::dot(ra, glm::cross(rb, rc)));
+  const float den = 1.0f + glm::dot(ra, rb) + glm::dot(rb, rc) + glm::dot(rc, ra);
+  return 2.0f * std::atan2(num, den);
+}
+
+Vec3 sample_spherical_triangle(const Vec3& pa, const Vec3& pb, const Vec3& pc, const Vec3& o, float u1, float u2) {
+  const Vec3 a = glm::normalize(pa - o), b = glm::normalize(pb - o), c = glm::normalize(pc - o);
+  // angles at the vertices, between the great arcs meeting there
+  auto angle = [](const Vec3& v, const Vec3& p, const Vec3& q) {
+    Vec3 n1 = glm::cross(v, p), n2 = glm::cross(v, q);
+    const float l1 = glm::length(n1), l2 = glm::length(n2);
+    if (l1 == 0.0f || l2 == 0.0f) return 0.0f;
+    return std::acos(std::clamp(glm::dot(n1 / l1, n2 / l2), -1.0f, 1.0f));
+  };
+  const float alpha = angle(a, b, c), beta = angle(b, c, a), gamma = angle(c, a, b);
+  const float area = alpha + beta + gamma - pi;
+  // Arvo: pick the sub-triangle of area u1 * area, then a point along its edge
+  const float sub = u1 * area;
+  const float s = std::sin(sub - alpha), t = std::cos(sub - alpha);
+  const float uu = t - std::cos(alpha);
+  const float vv = s + std::sin(alpha) * glm::dot(a, b);
+  const float denom = (vv * s + uu * t) * std::sin(alpha);
+  float q = denom != 0.0f ? ((vv * t - uu * s) * std::cos(alpha) - vv) / denom : 1.0f;
+  q = std::clamp(q, -1.0f, 1.0f);
+  Vec3 ca = c - glm::dot(c, a) * a;
+  const float cal = glm::length(ca);
+  ca = cal > 0.0f ? ca / cal : Vec3(0.0f);
+  const Vec3 c_hat = q * a + std::sqrt(std::max(0.0f, 1.0f - q * q)) * ca;
+  const float z = 1.0f - u2 * (1.0f - glm::dot(c_hat, b));
+  Vec3 cb = c_hat - glm::dot(c_hat, b) * b;
+  const float cbl = glm::length(cb);
+  cb = cbl > 0.0f ? cb / cbl : Vec3(0.0f);
+  return glm::normalize(z * b + std::sqrt(std::max(0.0f, 1.0f - z * z)) * cb);
+}
+
+float sphere_cone_one_minus_cos(const Vec3& c, float r, const Vec3& o) {
+  const float d2 = glm::dot(c - o, c - o);
+  const float sin2 = r * r / d2;
+  if (!(sin2 < 1.0f)) return 0.0f;
+  // 1 - cos = sin^2 / (1 + cos)
+  return sin2 / (1.0f + std::sqrt(1.0f - sin2));
+}
+
+}  // namespace lancer
