@@ -2,6 +2,7 @@
 // mirrors, and deep recursion between two facing mirrors.
 #include "lancer/render/renderer.h"
 #include "lancer/render/whitted_integrator.h"
+#include "support/lambert_polygon.h"
 #include "support/test_scenes.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -115,6 +116,79 @@ TEST(WhittedIntegrator, TwoFacingMirrorsAtDepth1000DoNotOverflow) {
   EXPECT_EQ(counts.reflection, 1000u);  // the path ends at max depth, black (no light)
   EXPECT_EQ(l, Rgb(0.0f));
   EXPECT_TRUE(is_finite(l));
+}
+
+}  // namespace
+}  // namespace lancer
+
+namespace lancer {
+namespace {
+
+TEST(WhittedIntegrator, RectangleLightOverDiffusePlaneMatchesLambertFormula) {
+  // plane y = 0 (albedo 0.6), a 1 x 0.5 one-sided light at y = 0.8 facing down; the camera looks
+  // straight down at (0.9, 0, 0.1), beside the light, with a tiny field of view
+  const DVec3 target(0.9, 0.0, 0.1);
+  const Vec3 p0(-0.5f, 0.8f, -0.25f), p1(0.5f, 0.8f, -0.25f), p2(0.5f, 0.8f, 0.25f), p3(-0.5f, 0.8f, 0.25f);
+  const std::vector<DVec3> poly = {DVec3(p0), DVec3(p1), DVec3(p2), DVec3(p3)};
+  const double expected = 0.6 / M_PI * test::lambert_polygon_irradiance(poly, target, DVec3(0, 1, 0), 4.0);
+  for (LightSampling strategy : {LightSampling::Area, LightSampling::SolidAngle}) {
+    Scene scene = test::plane_with_point_light(0.6f, 0.0f, DVec3(0, 5, 0), DVec3(target.x, 3.0, target.z));
+    scene.lights.clear();
+    Material emitter;
+    emitter.albedo = Rgb(0.0f);
+    emitter.emission = Rgb(4.0f);
+    emitter.back_face = BackFace::Black;
+    scene.materials.push_back(emitter);
+    scene.meshes.push_back(make_quad_mesh(p0, p1, p2, p3));
+    Shape light;
+    light.geometry = 1;
+    light.material = 1;
+    scene.shapes.push_back(light);
+    scene.camera.fov_y_degrees = 0.001f;
+    scene.render.width = scene.render.height = 2;
+    scene.render.spp = 256;
+    scene.render.light_samples = 64;
+    scene.render.light_sampling = strategy;
+    scene.commit();
+    ASSERT_EQ(scene.emitters().size(), 1u);
+    EXPECT_EQ(scene.emitters()[0].kind, EmitterKind::Rectangle);
+    const RenderOutput out = render_image(scene, render_options_for(scene.render));
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 2; ++x) EXPECT_NEAR(out.film.pixel(x, y).g / expected, 1.0, 0.005) << light_sampling_name(strategy);
+  }
+}
+
+TEST(WhittedIntegrator, ManyLightsArePickedByPowerWithABoundedShadowRayCount) {
+  // 24 small one-sided emitters of different radiance over a diffuse plane
+  const DVec3 target(0.0, 0.0, 0.0);
+  Scene scene = test::plane_with_point_light(0.5f, 0.0f, DVec3(0, 5, 0), DVec3(0.0, 3.0, 0.0));
+  scene.lights.clear();
+  double expected = 0.0;
+  for (int i = 0; i < 24; ++i) {
+    Material m;
+    m.albedo = Rgb(0.0f);
+    m.emission = Rgb(1.0f + float(i % 5));
+    m.back_face = BackFace::Black;
+    scene.materials.push_back(m);
+    const float x = -1.2f + 0.2f * float(i % 12), z = i < 12 ? -0.6f : 0.6f;
+    const Vec3 p0(x, 1.0f, z), p1(x + 0.1f, 1.0f, z), p2(x + 0.1f, 1.0f, z + 0.1f), p3(x, 1.0f, z + 0.1f);
+    scene.meshes.push_back(make_quad_mesh(p0, p1, p2, p3));
+    Shape s;
+    s.geometry = uint32_t(scene.meshes.size() - 1);
+    s.material = uint32_t(scene.materials.size() - 1);
+    scene.shapes.push_back(s);
+    expected += 0.5 / M_PI * test::lambert_polygon_irradiance({DVec3(p0), DVec3(p1), DVec3(p2), DVec3(p3)}, target,
+                                                              DVec3(0, 1, 0), 1.0 + double(i % 5));
+  }
+  scene.camera.fov_y_degrees = 0.001f;
+  scene.render.width = scene.render.height = 1;
+  scene.render.spp = 1024;
+  scene.render.light_samples = 16;
+  scene.commit();
+  ASSERT_EQ(scene.emitters().size(), 24u);
+  const RenderOutput out = render_image(scene, render_options_for(scene.render));
+  EXPECT_EQ(out.counts.shadow, 1024u * 16u);  // 16 per shading point, not 16 per light
+  EXPECT_NEAR(out.film.pixel(0, 0).g / expected, 1.0, 0.01);
 }
 
 }  // namespace

@@ -1,0 +1,179 @@
+// Area-light sampling against closed forms: Lambert's polygon formula for rectangles and
+// triangles, pi L sin^2(alpha) cos(theta) for spheres; both strategies unbiased, and solid-angle
+// sampling has lower error for near, large lights.
+#include "lancer/core/hash.h"
+#include "lancer/render/sampler.h"
+#include "lancer/scene/emitter.h"
+#include "support/lambert_polygon.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace lancer {
+namespace {
+
+Emitter rectangle(const Vec3& corner, const Vec3& eu, const Vec3& ev, float L) {
+  Emitter e;
+  e.kind = EmitterKind::Rectangle;
+  e.corner = corner;
+  e.edge_u = eu;
+  e.edge_v = ev;
+  e.radiance = Rgb(L);
+  prepare_emitter(e);
+  return e;
+}
+
+Emitter triangles(const std::vector<Vec3>& p, float L) {
+  Emitter e;
+  e.kind = EmitterKind::Triangles;
+  for (size_t i = 0; i + 2 < p.size(); i += 3) e.triangles.push_back({p[i], p[i + 1], p[i + 2]});
+  e.radiance = Rgb(L);
+  prepare_emitter(e);
+  return e;
+}
+
+Emitter sphere(const Vec3& c, float r, float L) {
+  Emitter e;
+  e.kind = EmitterKind::Sphere;
+  e.center = c;
+  e.radius = r;
+  e.radiance = Rgb(L);
+  prepare_emitter(e);
+  return e;
+}
+
+/// E estimate at x (normal n) from n_samples stratified samples of pattern `seed`.
+double estimate(const Emitter& e, const Vec3& x, const Vec3& n, uint32_t n_samples, LightSampling s, uint32_t seed) {
+  const std::vector<Texture> none;
+  double sum = 0.0;
+  for (uint32_t j = 0; j < n_samples; ++j) {
+    EmitterSample ls;
+    const Vec2 u = cmj_2d(j, n_samples, seed);
+    const float pick = unit_float(hash_combine(seed, j));
+    if (!sample_emitter(e, none, x, u, pick, s, ls)) continue;
+    const double cos_s = glm::dot(n, ls.wi);
+    if (cos_s > 0.0) sum += double(ls.radiance.r) * cos_s / double(ls.pdf);
+  }
+  return sum / n_samples;
+}
+
+struct Placement {
+  const char* name;
+  Vec3 x, n;
+};
+
+// a 1 x 1 rectangle at y = 1 facing down, centred on the origin
+const Vec3 corner(-0.5f, 1.0f, -0.5f), eu(1.0f, 0.0f, 0.0f), ev(0.0f, 0.0f, 1.0f);
+const Placement placements[] = {
+    {"near", Vec3(0.1f, 0.9f, 0.05f), Vec3(0, 1, 0)},
+    {"far", Vec3(0.3f, -20.0f, 0.2f), Vec3(0, 1, 0)},
+    {"grazing", Vec3(3.0f, 0.8f, 0.0f), glm::normalize(Vec3(-0.05f, 1.0f, 0.0f))},
+};
+
+std::vector<DVec3> rect_polygon() {
+  return {DVec3(corner), DVec3(corner + eu), DVec3(corner + eu + ev), DVec3(corner + ev)};
+}
+
+TEST(Emitter, RectangleIrradianceMatchesLambertPolygonFormula) {
+  const Emitter e = rectangle(corner, eu, ev, 3.0f);
+  ASSERT_LT(e.normal.y, 0.0f);  // faces down
+  for (const Placement& p : placements) {
+    const double exact = test::lambert_polygon_irradiance(rect_polygon(), DVec3(p.x), DVec3(p.n), 3.0);
+    for (LightSampling s : {LightSampling::Area, LightSampling::SolidAngle}) {
+      const double est = estimate(e, p.x, p.n, 1 << 16, s, 7);
+      EXPECT_NEAR(est / exact, 1.0, 0.005) << p.name << " " << light_sampling_name(s);
+    }
+  }
+}
+
+TEST(Emitter, TriangleIrradianceMatchesLambertPolygonFormula) {
+  const Vec3 a(-0.6f, 1.0f, -0.4f), b(0.5f, 1.0f, -0.5f), c(0.0f, 1.0f, 0.7f);  // counter-clockwise seen from below: faces down
+  const Emitter e = triangles({a, b, c}, 2.0f);
+  const std::vector<DVec3> poly = {DVec3(a), DVec3(b), DVec3(c)};
+  for (const Placement& p : placements) {
+    const double exact = test::lambert_polygon_irradiance(poly, DVec3(p.x), DVec3(p.n), 2.0);
+    for (LightSampling s : {LightSampling::Area, LightSampling::SolidAngle}) {
+      const double est = estimate(e, p.x, p.n, 1 << 16, s, 11);
+      EXPECT_NEAR(est / exact, 1.0, 0.005) << p.name << " " << light_sampling_name(s);
+    }
+  }
+}
+
+TEST(Emitter, SphereIrradianceMatchesClosedForm) {
+  const Emitter e = sphere(Vec3(0.3f, 2.0f, -0.2f), 0.5f, 5.0f);
+  for (const Vec3 n : {Vec3(0, 1, 0), glm::normalize(Vec3(0.3f, 1.0f, 0.2f))}) {
+    const DVec3 to_c = DVec3(e.center);
+    const double d = glm::length(to_c), cos_theta = glm::dot(DVec3(n), to_c / d);
+    const double exact = test::sphere_irradiance(5.0, 0.5, d, cos_theta);
+    for (LightSampling s : {LightSampling::Area, LightSampling::SolidAngle}) {
+      EXPECT_NEAR(estimate(e, Vec3(0.0f), n, 1 << 16, s, 3) / exact, 1.0, 0.005) << light_sampling_name(s);
+    }
+  }
+}
+
+/// The same estimate with the renderer's Sampler (one pixel sample holding n light samples).
+double estimate_with(const Emitter& e, const Vec3& x, const Vec3& n, uint32_t n_samples, LightSampling s, SamplerKind kind,
+                     uint32_t seed) {
+  const std::vector<Texture> none;
+  Sampler sampler(kind, 1, seed);
+  sampler.start(0, 0, 0);
+  const uint32_t dim = sampler.next_dimension();
+  double sum = 0.0;
+  for (uint32_t j = 0; j < n_samples; ++j) {
+    EmitterSample ls;
+    if (!sample_emitter(e, none, x, sampler.get_2d_at(dim, j, n_samples), 0.5f, s, ls)) continue;
+    const double cos_s = glm::dot(n, ls.wi);
+    if (cos_s > 0.0) sum += double(ls.radiance.r) * cos_s / double(ls.pdf);
+  }
+  return sum / n_samples;
+}
+
+// RMSE of the estimate over many independent trials (seeds), their mean and its standard error
+void error_of(const Emitter& e, const Placement& p, double exact, LightSampling s, SamplerKind kind, uint32_t n,
+              double& rmse, double& mean, double& std_error) {
+  const int trials = 2000;
+  double sq = 0.0, sum = 0.0, sum2 = 0.0;
+  for (int t = 0; t < trials; ++t) {
+    const double v = estimate_with(e, p.x, p.n, n, s, kind, hash_combine(uint32_t(t), n));
+    sq += (v - exact) * (v - exact);
+    sum += v;
+    sum2 += v * v;
+  }
+  mean = sum / trials;
+  rmse = std::sqrt(sq / trials);
+  std_error = std::sqrt(std::max(0.0, sum2 / trials - mean * mean) / trials);
+}
+
+TEST(Emitter, BothStrategiesUnbiasedAndSolidAngleBetterForNearLights) {
+  // a large light close to the receiver
+  const Emitter e = rectangle(Vec3(-1.0f, 0.4f, -1.0f), Vec3(2, 0, 0), Vec3(0, 0, 2), 1.0f);
+  const Placement p{"near-large", Vec3(0.2f, 0.0f, 0.1f), Vec3(0, 1, 0)};
+  const std::vector<DVec3> poly = {DVec3(-1, 0.4, -1), DVec3(-1, 0.4, 1), DVec3(1, 0.4, 1), DVec3(1, 0.4, -1)};
+  const double exact = test::lambert_polygon_irradiance(poly, DVec3(p.x), DVec3(p.n), 1.0);
+  std::printf("relative RMSE of E, near large rectangle (2 x 2 at height 0.4), 2000 trials\n");
+  std::printf("  sampler      strategy       1 sample   4 samples  16 samples  64 samples\n");
+  for (SamplerKind kind : {SamplerKind::Independent, SamplerKind::Stratified, SamplerKind::Regular, SamplerKind::Sobol}) {
+    for (LightSampling s : {LightSampling::Area, LightSampling::SolidAngle}) {
+      std::printf("  %-12s %-12s", sampler_name(kind), light_sampling_name(s));
+      for (uint32_t n : {1u, 4u, 16u, 64u}) {
+        double rmse, mean, se;
+        error_of(e, p, exact, s, kind, n, rmse, mean, se);
+        std::printf("  %10.5f", rmse / exact);
+        // the regular grid is a deterministic quadrature, not a random estimator: table only
+        if (kind == SamplerKind::Regular) continue;
+        EXPECT_NEAR(mean, exact, 5.0 * se + 1e-6 * exact) << n;  // unbiased
+        double rmse_area, m2, se2;
+        if (s == LightSampling::SolidAngle) {
+          error_of(e, p, exact, LightSampling::Area, kind, n, rmse_area, m2, se2);
+          EXPECT_LT(rmse, rmse_area) << sampler_name(kind) << " " << n;
+        }
+      }
+      std::printf("\n");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lancer
