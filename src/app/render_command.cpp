@@ -30,6 +30,7 @@ struct RenderArgs {
   std::optional<std::string> sampler, filter, light_sampling;
   std::optional<float> filter_radius;
   std::optional<int> light_samples;
+  std::optional<float> aperture, focus_distance;
   int tile_size = 16;
   GltfOptions gltf;
   bool variance = false;
@@ -52,6 +53,8 @@ int run_render(const RenderArgs& a) {
   if (a.height) rs.height = *a.height;
   if (a.max_depth) rs.max_depth = *a.max_depth;
   if (a.seed) rs.seed = *a.seed;
+  if (a.aperture) scene.camera.aperture_radius = *a.aperture;
+  if (a.focus_distance) scene.camera.focus_distance = *a.focus_distance;
   if (a.sampler) rs.sampler = *a.sampler;
   if (a.filter) rs.filter = *a.filter;
   if (a.filter_radius) rs.filter_radius = *a.filter_radius;
@@ -135,6 +138,10 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::Range(0.5f, 8.0f));
   cmd->add_option("--light-samples", args->light_samples, "Shadow rays per area light per shading point (default 1)")
       ->check(CLI::Range(0, 4096));
+  cmd->add_option("--aperture", args->aperture, "Thin-lens aperture radius in scene units (0 = pinhole)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--focus-distance", args->focus_distance, "Focus distance along the view axis")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--light-sampling", args->light_sampling, "Area-light sampling: solid-angle (default) or area");
   cmd->add_option("--tile-size", args->tile_size, "Tile side in pixels (the image does not depend on it)")
       ->check(CLI::Range(1, 4096));

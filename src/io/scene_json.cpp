@@ -37,11 +37,17 @@ struct Parser {
     cam.look_at = c.get_vec3("look_at");
     cam.up = c.get_vec3("up", DVec3(0, 1, 0));
     cam.fov_y_degrees = float(c.get_number("fov_y", 40.0));
+    cam.aperture_radius = float(c.get_number("aperture_radius", 0.0));
+    if (cam.aperture_radius < 0.0f) c.fail("aperture_radius", "must be >= 0");
+    cam.focus_distance = float(c.get_number("focus_distance", 0.0));
+    if (cam.focus_distance < 0.0f) c.fail("focus_distance", "must be > 0 (or 0 for the distance to look_at)");
+    cam.blades = int(c.get_int("blades", 0, 0, 64));
+    if (cam.blades == 1 || cam.blades == 2) c.fail("blades", "needs at least 3 blades (0 = round)");
     if (!(cam.fov_y_degrees > 0.0f && cam.fov_y_degrees < 180.0f)) c.fail("fov_y", "expected a field of view in (0, 180) degrees");
     const DVec3 forward = cam.look_at - cam.position;
     if (glm::length(forward) == 0.0) c.fail("look_at", "equals the camera position");
     if (glm::length(glm::cross(forward, cam.up)) == 0.0) c.fail("up", "is parallel to the viewing direction");
-    c.check_unused({"type", "position", "look_at", "up", "fov_y"});
+    c.check_unused({"type", "position", "look_at", "up", "fov_y", "aperture_radius", "focus_distance", "blades"});
   }
 
   void render(JsonObject r) {

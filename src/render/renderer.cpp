@@ -72,7 +72,9 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
           sampler.start(sx, sy, s);
           const Vec2 jitter = sampler.get_2d();
           const float px = float(sx) + jitter.x, py = float(sy) + jitter.y;
-          Rgb l = integrator.li(camera.generate(px, py), sampler, state.counts, state.stack);
+          // lens samples only for cameras with an aperture
+          const Vec2 lens = camera.has_aperture() ? sampler.get_2d() : Vec2(0.5f);
+          Rgb l = integrator.li(camera.generate(px, py, lens), sampler, state.counts, state.stack);
           if (!is_finite(l)) {
             if (inside) ++state.counts.nonfinite_samples;
             l = Rgb(0.0f);

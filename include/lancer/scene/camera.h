@@ -20,6 +20,9 @@ struct Camera {
   float fov_y_degrees = 40.0f;   // perspective: full vertical field of view
   float half_height = 1.0f;      // orthographic: half the view's height in scene units (glTF ymag)
   float near_clip = 0.0f;        // distance along the view axis where rays start
+  float aperture_radius = 0.0f;  // thin lens: 0 = pinhole
+  float focus_distance = 0.0f;   // along the view axis; 0 = the distance to look_at
+  int blades = 0;                // polygonal aperture with this many blades; 0 = round
 };
 
 /// Generates primary rays in render space, where the camera sits at the origin.
@@ -29,8 +32,12 @@ class CameraRays {
   /// The image aspect is width / height.
   CameraRays(const Camera& camera, int width, int height);
 
-  /// Ray through film position (x, y) in pixels, (0, 0) = top-left corner of the image.
-  Ray generate(float x, float y) const;
+  /// Ray through film position (x, y) in pixels, (0, 0) = top-left corner of the image;
+  /// `lens` in [0,1)^2 picks the point on the aperture (ignored by a pinhole).
+  Ray generate(float x, float y, const Vec2& lens = Vec2(0.5f)) const;
+
+  /// Whether rays need lens samples (a thin lens with an aperture).
+  bool has_aperture() const { return m_aperture > 0.0f; }
 
   Vec3 forward() const { return m_forward; }
 
@@ -44,6 +51,12 @@ class CameraRays {
   float m_inv_width = 1.0f;
   float m_inv_height = 1.0f;
   float m_near = 0.0f;
+  float m_aperture = 0.0f;
+  float m_focus = 1.0f;
+  int m_blades = 0;
 };
+
+/// A point in the unit disk (concentric mapping), or in the regular n-gon inscribed in it.
+Vec2 sample_aperture(const Vec2& u, int blades);
 
 }  // namespace lancer

@@ -54,7 +54,17 @@ void read_node_camera(Context& c, const tinygltf::Node& node, int node_index, co
       c.camera_aspect_height = std::max(1, int(std::lround(512.0 / g.perspective.aspectRatio)));
     }
   }
-  // node scale does not scale the view; the near plane is in the node's units though
+  // thin lens from extras: {"lancer": {"aperture_radius": r, "focus_distance": d, "blades": n}}
+  if (g.extras.IsObject() && g.extras.Has("lancer")) {
+    const tinygltf::Value& l = g.extras.Get("lancer");
+    cam.aperture_radius = float(ext_number(l, "aperture_radius", 0.0));
+    cam.focus_distance = float(ext_number(l, "focus_distance", 0.0));
+    cam.blades = int(ext_number(l, "blades", 0.0));
+    if (cam.aperture_radius < 0.0f || cam.focus_distance < 0.0f || cam.blades < 0) {
+      throw SceneError(at + ": extras.lancer: aperture_radius, focus_distance and blades must be >= 0");
+    }
+  }
+  if (cam.focus_distance == 0.0f && cam.aperture_radius > 0.0f) cam.focus_distance = 1.0f;  // glTF has no look_at
   c.camera = cam;
   c.camera_found = true;
 }
