@@ -29,7 +29,8 @@ struct RenderArgs {
   float ray_epsilon = 0.0f;
   std::optional<std::string> sampler, filter, light_sampling;
   std::optional<float> filter_radius;
-  std::optional<int> light_samples;
+  std::optional<int> light_samples, glossy_samples;
+  bool no_glossy_mis = false;
   std::optional<float> aperture, focus_distance;
   int tile_size = 16;
   GltfOptions gltf;
@@ -59,10 +60,12 @@ int run_render(const RenderArgs& a) {
   if (a.filter) rs.filter = *a.filter;
   if (a.filter_radius) rs.filter_radius = *a.filter_radius;
   if (a.light_samples) rs.light_samples = *a.light_samples;
+  if (a.glossy_samples) rs.glossy_samples = *a.glossy_samples;
   if (a.light_sampling && !parse_light_sampling(*a.light_sampling, rs.light_sampling)) {
     throw UsageError(fmt::format("--light-sampling: unknown strategy \"{}\" (expected area or solid-angle)", *a.light_sampling));
   }
   RenderOptions options = render_options_for(rs);
+  options.integrator.glossy_mis = !a.no_glossy_mis;
 
   AccelOptions accel;
   accel.threads = a.threads;
@@ -138,6 +141,10 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::Range(0.5f, 8.0f));
   cmd->add_option("--light-samples", args->light_samples, "Shadow rays per area light per shading point (default 1)")
       ->check(CLI::Range(0, 4096));
+  cmd->add_option("--glossy-samples", args->glossy_samples, "Lobe rays at the first glossy hit of a path (default 4)")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_flag("--no-glossy-mis", args->no_glossy_mis,
+                "Glossy lobes see area lights by lobe sampling only (no MIS with light sampling): for checking MIS");
   cmd->add_option("--aperture", args->aperture, "Thin-lens aperture radius in scene units (0 = pinhole)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--focus-distance", args->focus_distance, "Focus distance along the view axis")

@@ -71,11 +71,12 @@ struct Parser {
       f.check_unused({"type", "radius"});
     }
     s.light_samples = int(r.get_int("light_samples", s.light_samples, 0, 4096));
+    s.glossy_samples = int(r.get_int("glossy_samples", s.glossy_samples, 1, 4096));
     if (r.has("light_sampling")) {
       const std::string ls = r.get_string("light_sampling");
       if (!parse_light_sampling(ls, s.light_sampling)) r.fail("light_sampling", fmt::format("unknown strategy \"{}\" (expected area or solid-angle)", ls));
     }
-    r.check_unused({"width", "height", "spp", "max_depth", "seed", "background", "sampler", "filter", "light_samples", "light_sampling"});
+    r.check_unused({"width", "height", "spp", "max_depth", "seed", "background", "sampler", "filter", "light_samples", "light_sampling", "glossy_samples"});
   }
 
   void material(const std::string& name, JsonObject m) {
@@ -110,7 +111,9 @@ struct Parser {
     } else if (type == "mirror") {
       mat.kind = MaterialKind::Mirror;
       mat.reflectance = m.get_color("reflectance", mat.reflectance);
-      m.check_unused({"type", "reflectance", "ambient"});
+      mat.roughness = float(m.get_number("roughness", 0.0));
+      if (!(mat.roughness >= 0.0f && mat.roughness <= 1.0f)) m.fail("roughness", "must be in [0, 1]");
+      m.check_unused({"type", "reflectance", "roughness", "ambient"});
     } else if (type == "dielectric") {
       mat.kind = MaterialKind::Dielectric;
       mat.ior = float(m.get_number("ior", 1.5));
@@ -126,7 +129,9 @@ struct Parser {
         }
         a.check_unused({"color", "distance"});
       }
-      m.check_unused({"type", "ior", "absorption", "ambient"});
+      mat.roughness = float(m.get_number("roughness", 0.0));
+      if (!(mat.roughness >= 0.0f && mat.roughness <= 1.0f)) m.fail("roughness", "must be in [0, 1]");
+      m.check_unused({"type", "ior", "roughness", "absorption", "ambient"});
     } else {
       m.fail("type", fmt::format("unknown material type \"{}\" (expected diffuse, mirror or dielectric)", type));
     }

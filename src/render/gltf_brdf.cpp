@@ -50,18 +50,24 @@ float smith_v(float n_dot_l, float n_dot_v, float alpha) {
   return denom > 0.0f ? 0.5f / denom : 0.0f;
 }
 
-Rgb gltf_brdf_cos(const PbrPoint& p, const Vec3& n, const Vec3& wo, const Vec3& wi) {
+Rgb gltf_specular_fresnel(const PbrPoint& p, float cos_theta) {
+  return (1.0f - p.metallic) * p.specular * dielectric_fresnel(p, cos_theta) +
+         p.metallic * fresnel_schlick(p.base_color, cos_theta);
+}
+
+BrdfParts gltf_brdf_parts(const PbrPoint& p, const Vec3& n, const Vec3& wo, const Vec3& wi) {
   const float n_dot_l = glm::dot(n, wi), n_dot_v = glm::dot(n, wo);
-  if (n_dot_l <= 0.0f || n_dot_v <= 0.0f) return Rgb(0.0f);
+  if (n_dot_l <= 0.0f || n_dot_v <= 0.0f) return {};
   const Vec3 h = glm::normalize(wo + wi);
   const float v_dot_h = std::max(0.0f, glm::dot(wo, h));
   // a delta lobe has no direct highlight: it is traced as a specular ray instead
   const float spec_brdf = p.roughness < smooth_roughness ? 0.0f : ggx_d(glm::dot(n, h), p.alpha) * smith_v(n_dot_l, n_dot_v, p.alpha);
   const Rgb fr = dielectric_fresnel(p, v_dot_h);
   const Rgb diffuse = p.base_color * inv_pi * (1.0f - p.transmission);
-  const Rgb dielectric = (1.0f - p.specular * max_component(fr)) * diffuse + p.specular * fr * spec_brdf;
-  const Rgb metal = fresnel_schlick(p.base_color, v_dot_h) * spec_brdf;
-  return ((1.0f - p.metallic) * dielectric + p.metallic * metal) * n_dot_l;
+  BrdfParts out;
+  out.diffuse = (1.0f - p.metallic) * (1.0f - p.specular * max_component(fr)) * diffuse * n_dot_l;
+  out.specular = gltf_specular_fresnel(p, v_dot_h) * (spec_brdf * n_dot_l);
+  return out;
 }
 
 }  // namespace lancer

@@ -33,6 +33,7 @@ RenderOptions render_options_for(const RenderSettings& rs) {
   o.integrator.max_depth = rs.max_depth;
   o.integrator.light_samples = rs.light_samples;
   o.integrator.light_sampling = rs.light_sampling;
+  o.integrator.glossy_samples = rs.glossy_samples;
   return o;
 }
 

@@ -46,6 +46,7 @@ struct Scene::Compiled {
   std::deque<AccelDisk> disks;
   std::vector<Emitter> emitters;
   std::vector<float> emitter_cdf;
+  std::vector<int32_t> emitter_of_object;  // -1 for objects that do not emit
   std::vector<CompiledObject> objects;
   std::vector<RenderLight> lights;
   CameraRays camera;

@@ -80,6 +80,44 @@ bool sample_triangle(const Emitter& e, const EmitterTriangle& t, float pick_pdf,
 
 }  // namespace
 
+float emitter_pdf(const Emitter& e, const Vec3& x, const Vec3& y, const Vec3& n_y, uint32_t primitive, LightSampling strategy) {
+  const Vec3 d = y - x;
+  const float dist2 = glm::dot(d, d);
+  if (!(dist2 > 0.0f)) return 0.0f;
+  float cos_l = -glm::dot(n_y, d) / std::sqrt(dist2);
+  if (cos_l <= 0.0f) {
+    if (!e.two_sided) return 0.0f;
+    cos_l = -cos_l;
+  }
+  if (!(cos_l > 0.0f)) return 0.0f;
+  const float area_to_solid = dist2 / cos_l;
+  switch (e.kind) {
+    case EmitterKind::Rectangle:
+      if (strategy == LightSampling::SolidAngle) {
+        const SphericalRectangle sr(e.corner, e.edge_u, e.edge_v, x);
+        if (sr.solid_angle > min_spherical_solid_angle) return 1.0f / sr.solid_angle;
+      }
+      return area_to_solid / e.area;
+    case EmitterKind::Disk: return area_to_solid / e.area;
+    case EmitterKind::Sphere: {
+      const float omc = strategy == LightSampling::SolidAngle ? sphere_cone_one_minus_cos(e.center, e.radius, x) : 0.0f;
+      return omc > 0.0f ? 1.0f / (2.0f * pi * omc) : area_to_solid / e.area;
+    }
+    case EmitterKind::Triangles: {
+      if (primitive >= e.triangles.size()) return 0.0f;
+      const EmitterTriangle& t = e.triangles[primitive];
+      if (!(t.area > 0.0f)) return 0.0f;
+      const float pick = t.area / e.area;
+      if (strategy == LightSampling::SolidAngle) {
+        const float omega = spherical_triangle_solid_angle(t.p0, t.p1, t.p2, x);
+        if (omega > min_spherical_solid_angle) return pick / omega;
+      }
+      return pick / t.area * area_to_solid;
+    }
+  }
+  return 0.0f;
+}
+
 bool parse_light_sampling(const std::string& name, LightSampling& s) {
   if (name == "area") s = LightSampling::Area;
   else if (name == "solid-angle") s = LightSampling::SolidAngle;

@@ -243,6 +243,7 @@ void Scene::commit(const AccelOptions& options) {
 }
 
 void Scene::build_emitters(Compiled& c, const DMat4& render_from_world) const {
+  c.emitter_of_object.assign(shapes.size(), -1);
   for (uint32_t id = 0; id < shapes.size(); ++id) {
     const Shape& shape = shapes[id];
     const Material& mat = materials[shape.material];
@@ -289,13 +290,15 @@ void Scene::build_emitters(Compiled& c, const DMat4& render_from_world) const {
           if (mirrored) std::swap(b, cc);
           EmitterTriangle t{Vec3(at(a)), Vec3(at(b)), Vec3(at(cc))};
           if (!mesh.uvs.empty()) t.uv0 = mesh.uvs[a], t.uv1 = mesh.uvs[b], t.uv2 = mesh.uvs[cc];
-          if (glm::length(glm::cross(t.p1 - t.p0, t.p2 - t.p0)) > 0.0f) e.triangles.push_back(t);
+          e.triangles.push_back(t);  // zero-area ones too: triangle i = primitive i (never picked)
         }
-        if (e.triangles.empty()) continue;
       }
     }
     prepare_emitter(e);
-    if (e.area > 0.0f && e.power > 0.0f) c.emitters.push_back(std::move(e));
+    if (e.area > 0.0f && e.power > 0.0f) {
+      c.emitter_of_object[id] = int32_t(c.emitters.size());
+      c.emitters.push_back(std::move(e));
+    }
   }
   double total = 0.0;
   for (const Emitter& e : c.emitters) total += e.power;
@@ -307,6 +310,7 @@ DVec3 Scene::render_origin() const { return m_compiled->origin; }
 const std::vector<RenderLight>& Scene::render_lights() const { return m_compiled->lights; }
 const std::vector<Emitter>& Scene::emitters() const { return m_compiled->emitters; }
 const std::vector<float>& Scene::emitter_power_cdf() const { return m_compiled->emitter_cdf; }
+int32_t Scene::emitter_of_object(uint32_t object) const { return m_compiled->emitter_of_object[object]; }
 const CameraRays& Scene::camera_rays() const { return m_compiled->camera; }
 bool Scene::occluded(const Ray& ray) const { return m_compiled->accel.occluded(ray); }
 

@@ -82,6 +82,7 @@ bool Scene::intersect(const Ray& ray, SurfaceInteraction& si) const {
   si.t = hit.t;
   si.material = object.material;
   si.object = hit.object;
+  si.primitive = hit.primitive;
   if (object.kind == GeometryKind::Mesh) {
     triangle_point(m_compiled->meshes[object.geometry], hit.primitive, hit.u, hit.v, si);
   } else {

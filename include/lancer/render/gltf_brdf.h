@@ -27,8 +27,22 @@ constexpr float smooth_roughness = 0.01f;
 
 PbrPoint resolve_pbr(const Material& m, const std::vector<Texture>& textures, const Vec2& uv);
 
-/// f(wo, wi) cos(theta_i) for direct light, all unit vectors, n on the side of wo.
-Rgb gltf_brdf_cos(const PbrPoint& p, const Vec3& n, const Vec3& wo, const Vec3& wi);
+/// f(wo, wi) cos(theta_i) split into the diffuse layer and the GGX specular lobe (zero for
+/// smooth surfaces, whose lobe is a delta traced by specular rays); n on the side of wo.
+struct BrdfParts {
+  Rgb diffuse{0.0f};
+  Rgb specular{0.0f};
+};
+BrdfParts gltf_brdf_parts(const PbrPoint& p, const Vec3& n, const Vec3& wo, const Vec3& wi);
+
+/// The whole f(wo, wi) cos(theta_i).
+inline Rgb gltf_brdf_cos(const PbrPoint& p, const Vec3& n, const Vec3& wo, const Vec3& wi) {
+  const BrdfParts b = gltf_brdf_parts(p, n, wo, wi);
+  return b.diffuse + b.specular;
+}
+
+/// The Fresnel factor of the specular lobe at cos(wo, h): dielectric layer and metal mixed.
+Rgb gltf_specular_fresnel(const PbrPoint& p, float cos_theta);
 
 /// Schlick Fresnel of the dielectric layer, KHR_materials_specular form: f0 + (1 - f0)(1 - c)^5.
 Rgb dielectric_fresnel(const PbrPoint& p, float cos_theta);

@@ -1,4 +1,6 @@
-// Recursive Whitted ray tracing (shadow, reflection and refraction rays), run iteratively.
+// Recursive Whitted ray tracing (shadow, reflection and refraction rays), run iteratively, with
+// the distributed extensions: area lights, glossy lobes sampled and combined with light sampling
+// by multiple importance sampling.
 #pragma once
 
 #include "lancer/core/color.h"
@@ -25,6 +27,8 @@ struct IntegratorOptions {
   int light_samples = 1;      // shadow rays per area light per shading point, stratified over the light
   LightSampling light_sampling = LightSampling::SolidAngle;
   int max_separate_emitters = 8;  // with more area lights, light_samples in total, lights chosen by power
+  int glossy_samples = 4;     // lobe rays at the first glossy hit of a path (1 at later ones)
+  bool glossy_mis = true;     // false: glossy lobes see area lights through lobe sampling only
 };
 
 enum class RayType : uint8_t { Camera, Reflection, Refraction };
@@ -36,6 +40,9 @@ struct PendingRay {
   int depth = 0;
   RayType type = RayType::Camera;
   MediumStack media;
+  float mis_density = 0.0f;  // lobe-sampled ray: samples x pdf of its direction (0 = none)
+  Vec3 mis_origin{0.0f};     // the shading point it left, for the light pdf of what it hits
+  bool glossy_split = false; // a glossy hit upstream already split the path
 };
 
 /// How a smooth interface splits light (Fresnel R to reflection, the rest to transmission).
@@ -44,6 +51,14 @@ struct InterfaceWeights {
   Rgb extra_reflection{0.0f};  // added to the reflection weight (metal part of a glTF material)
   Rgb transmission{1.0f};      // tint of the transmitted part
   bool thin = false;           // thin-walled: no bending, no medium change
+};
+
+/// One direction's worth of a BRDF for direct light: the part only light sampling covers, and
+/// the glossy part that lobe sampling covers too (weighted by MIS), with the lobe's pdf.
+struct DirectTerms {
+  Rgb plain{0.0f};
+  Rgb glossy{0.0f};
+  float lobe_pdf = 0.0f;
 };
 
 class WhittedIntegrator {
@@ -57,15 +72,25 @@ class WhittedIntegrator {
  private:
   void shade(const PendingRay& pr, SurfaceInteraction& si, const Material& m, const Vec3& wo, Sampler& sampler,
              Rgb& radiance, RayCounts& counts, std::vector<PendingRay>& stack) const;
-  template <typename BrdfCos>
-  Rgb direct_light(const SurfaceInteraction& si, Sampler& sampler, RayCounts& counts, const BrdfCos& brdf_cos) const;
-  template <typename BrdfCos>
-  Rgb emitter_light(const SurfaceInteraction& si, const Emitter& e, float pick_pdf, float u_pick_base, uint32_t dim,
-                    uint32_t j, uint32_t n, Sampler& sampler, RayCounts& counts, const BrdfCos& brdf_cos) const;
+  template <typename Terms>
+  Rgb direct_light(const SurfaceInteraction& si, float lobe_count, Sampler& sampler, RayCounts& counts,
+                   const Terms& terms) const;
+  template <typename Terms>
+  Rgb emitter_light(const SurfaceInteraction& si, const Emitter& e, float pick_pdf, float u_pick, uint32_t dim, uint32_t j,
+                    uint32_t n, float lobe_count, Sampler& sampler, RayCounts& counts, const Terms& terms) const;
   void scatter_interface(const PendingRay& in, const SurfaceInteraction& si, const Vec3& wo, const InterfaceWeights& w,
                          std::vector<PendingRay>& stack) const;
+  void scatter_rough_interface(const PendingRay& in, const SurfaceInteraction& si, const Vec3& wo, const InterfaceWeights& w,
+                               float alpha, Sampler& sampler, std::vector<PendingRay>& stack) const;
+  template <typename Fresnel>
+  void scatter_glossy_reflection(const PendingRay& in, const SurfaceInteraction& si, const Vec3& wo, float alpha,
+                                 const Fresnel& fresnel, Sampler& sampler, std::vector<PendingRay>& stack) const;
+  float emission_mis_weight(const PendingRay& pr, const SurfaceInteraction& si) const;
+  int lobe_samples(const PendingRay& pr) const;
   void push(std::vector<PendingRay>& stack, const PendingRay& parent, RayType type, const Ray& ray,
             const Rgb& weight, const MediumStack& media, int depth_step = 1) const;
+  void push_lobe(std::vector<PendingRay>& stack, const PendingRay& parent, RayType type, const Ray& ray, const Rgb& weight,
+                 const MediumStack& media, float mis_density, const Vec3& origin) const;
 
   const Scene& m_scene;
   IntegratorOptions m_options;

@@ -62,6 +62,10 @@ struct EmitterSample {
 bool sample_emitter(const Emitter& e, const std::vector<Texture>& textures, const Vec3& x, const Vec2& u, float u_pick,
                     LightSampling strategy, EmitterSample& out);
 
+/// Solid-angle density at x with which sample_emitter returns point y (on primitive
+/// `primitive` for triangle meshes, with its front normal n_y); 0 when it cannot.
+float emitter_pdf(const Emitter& e, const Vec3& x, const Vec3& y, const Vec3& n_y, uint32_t primitive, LightSampling strategy);
+
 /// Finishes an emitter's derived fields (area, power, triangle CDF, disk frame).
 void prepare_emitter(Emitter& e);
 

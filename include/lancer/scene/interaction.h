@@ -17,6 +17,7 @@ struct SurfaceInteraction {
   float t = 0.0f;      // ray parameter of the hit
   uint32_t material = 0;
   uint32_t object = 0;
+  uint32_t primitive = 0;
 };
 
 }  // namespace lancer

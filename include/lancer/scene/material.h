@@ -10,8 +10,8 @@ namespace lancer {
 
 enum class MaterialKind : uint8_t {
   Diffuse,     // Lambert, optional normalised Blinn-Phong highlight for direct light
-  Mirror,      // perfect specular reflection, Schlick Fresnel with F0 = reflectance
-  Dielectric,  // smooth glass: exact Fresnel split into reflection and refraction
+  Mirror,      // conductor: Schlick Fresnel with F0 = reflectance; perfect mirror or GGX when rough
+  Dielectric,  // glass: exact Fresnel split into reflection and refraction; GGX (Walter 2007) when rough
   Pbr,         // glTF metallic-roughness (+ specular, transmission, volume, emission)
 };
 
@@ -40,7 +40,7 @@ struct Material {
   Rgb sigma_a{0.0f};         // absorption coefficient inside, per scene unit
   // Pbr
   float metallic = 1.0f;
-  float roughness = 1.0f;                 // perceptual; GGX alpha = roughness^2
+  float roughness = 0.0f;                 // mirror, dielectric, Pbr: perceptual; GGX alpha = roughness^2
   int32_t metallic_roughness_texture = -1;  // B = metallic, G = roughness
   float specular_factor = 1.0f;           // KHR_materials_specular
   Rgb specular_color{1.0f};

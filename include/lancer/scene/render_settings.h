@@ -21,6 +21,7 @@ struct RenderSettings {
   float filter_radius = 0.0f;           // pixels; 0 = the filter's customary radius
   int light_samples = 1;                // shadow rays per area light per shading point
   LightSampling light_sampling = LightSampling::SolidAngle;
+  int glossy_samples = 4;               // lobe rays at the first glossy hit of a path
 };
 
 }  // namespace lancer

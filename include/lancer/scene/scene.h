@@ -72,6 +72,7 @@ class Scene {
   const std::vector<RenderLight>& render_lights() const;
   const std::vector<Emitter>& emitters() const;  // area lights: every shape whose material emits
   const std::vector<float>& emitter_power_cdf() const;  // cumulative emitter power, normalised
+  int32_t emitter_of_object(uint32_t object) const;     // index into emitters(), or -1
   const CameraRays& camera_rays() const;
   bool intersect(const Ray& ray, SurfaceInteraction& si) const;
   bool occluded(const Ray& ray) const;

@@ -155,6 +155,8 @@ uint32_t material_for(Context& c, int index) {
   } else {
     m.name = "gltf default material";
     m.albedo = Rgb(1.0f);
+    m.metallic = 1.0f;
+    m.roughness = 1.0f;
   }
   const uint32_t id = uint32_t(c.scene.materials.size());
   c.scene.materials.push_back(m);
