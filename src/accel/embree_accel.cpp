@@ -219,8 +219,16 @@ struct EmbreeAccel::Impl {
 
   RTCGeometry mesh_geometry(const AccelMesh& mesh) {
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, mesh.positions, 0,
-                               sizeof(Vec3), mesh.vertex_count);
+    if (mesh.motion_steps.size() > 1) {
+      rtcSetGeometryTimeStepCount(g, unsigned(mesh.motion_steps.size()));
+      for (unsigned i = 0; i < mesh.motion_steps.size(); ++i) {
+        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, i, RTC_FORMAT_FLOAT3, mesh.motion_steps[i], 0, sizeof(Vec3),
+                                   mesh.vertex_count);
+      }
+    } else {
+      rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, mesh.positions, 0, sizeof(Vec3),
+                                 mesh.vertex_count);
+    }
     rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.indices, 0,
                                3 * sizeof(uint32_t), mesh.triangle_count);
     rtcSetGeometryBuildQuality(g, to_rtc(options.quality));
@@ -316,6 +324,22 @@ void EmbreeAccel::add_instance(uint32_t object, uint32_t prototype, const float*
   m_impl->attach(m_impl->scene, g, object);
 }
 
+void EmbreeAccel::add_motion_instance(uint32_t object, uint32_t prototype, const std::vector<InstanceStep>& steps) {
+  RTCGeometry g = rtcNewGeometry(m_impl->device, RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(g, m_impl->prototypes.at(prototype));
+  rtcSetGeometryTimeStepCount(g, unsigned(steps.size()));
+  for (unsigned i = 0; i < steps.size(); ++i) {
+    RTCQuaternionDecomposition q;
+    rtcInitQuaternionDecomposition(&q);
+    rtcQuaternionDecompositionSetScale(&q, steps[i].scale.x, steps[i].scale.y, steps[i].scale.z);
+    rtcQuaternionDecompositionSetQuaternion(&q, steps[i].rotation.w, steps[i].rotation.x, steps[i].rotation.y, steps[i].rotation.z);
+    rtcQuaternionDecompositionSetTranslation(&q, steps[i].translation.x, steps[i].translation.y, steps[i].translation.z);
+    rtcSetGeometryTransformQuaternion(g, i, &q);
+  }
+  rtcCommitGeometry(g);
+  m_impl->attach(m_impl->scene, g, object);
+}
+
 void EmbreeAccel::commit() {
   m_impl->raise_error();
   rtcCommitScene(m_impl->scene);
@@ -333,7 +357,7 @@ bool EmbreeAccel::intersect(const Ray& ray, RawHit& hit) const {
   rh.ray.dir_x = ray.d.x;
   rh.ray.dir_y = ray.d.y;
   rh.ray.dir_z = ray.d.z;
-  rh.ray.time = 0.0f;
+  rh.ray.time = ray.time;
   rh.ray.tfar = ray.tmax;
   rh.ray.mask = ~0u;
   rh.ray.id = 0;
@@ -361,7 +385,7 @@ bool EmbreeAccel::occluded(const Ray& ray) const {
   r.dir_x = ray.d.x;
   r.dir_y = ray.d.y;
   r.dir_z = ray.d.z;
-  r.time = 0.0f;
+  r.time = ray.time;
   r.tfar = ray.tmax;
   r.mask = ~0u;
   r.id = 0;

@@ -32,6 +32,7 @@ struct RenderArgs {
   std::optional<int> light_samples, glossy_samples;
   bool no_glossy_mis = false;
   std::optional<float> aperture, focus_distance;
+  std::vector<double> shutter;
   int tile_size = 16;
   GltfOptions gltf;
   bool variance = false;
@@ -46,14 +47,26 @@ int run_render(const RenderArgs& a) {
   std::optional<Image> reference;
   if (!a.compare_reference.empty()) reference = read_image(a.compare_reference);
 
+  GltfOptions gltf = a.gltf;
+  if (a.shutter.size() == 2) {
+    gltf.shutter_open = a.shutter[0];
+    gltf.shutter_close = a.shutter[1];
+  }
   const auto t0 = std::chrono::steady_clock::now();
-  Scene scene = a.scene.empty() ? default_scene() : load_scene(a.scene, a.gltf);
+  Scene scene = a.scene.empty() ? default_scene() : load_scene(a.scene, gltf);
   RenderSettings& rs = scene.render;
   if (a.spp) rs.spp = *a.spp;
   if (a.width) rs.width = *a.width;
   if (a.height) rs.height = *a.height;
   if (a.max_depth) rs.max_depth = *a.max_depth;
   if (a.seed) rs.seed = *a.seed;
+  if (a.shutter.size() == 2) {
+    if (!(a.shutter[1] >= a.shutter[0])) throw UsageError("--shutter: close must not be before open");
+    rs.shutter_open = a.shutter[0];
+    rs.shutter_close = a.shutter[1];
+  } else if (!a.shutter.empty()) {
+    throw UsageError("--shutter takes OPEN,CLOSE in seconds");
+  }
   if (a.aperture) scene.camera.aperture_radius = *a.aperture;
   if (a.focus_distance) scene.camera.focus_distance = *a.focus_distance;
   if (a.sampler) rs.sampler = *a.sampler;
@@ -145,6 +158,7 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::Range(1, 4096));
   cmd->add_flag("--no-glossy-mis", args->no_glossy_mis,
                 "Glossy lobes see area lights by lobe sampling only (no MIS with light sampling): for checking MIS");
+  cmd->add_option("--shutter", args->shutter, "Shutter interval OPEN,CLOSE in seconds (motion blur)")->delimiter(',');
   cmd->add_option("--aperture", args->aperture, "Thin-lens aperture radius in scene units (0 = pinhole)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--focus-distance", args->focus_distance, "Focus distance along the view axis")

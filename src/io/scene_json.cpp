@@ -47,7 +47,23 @@ struct Parser {
     const DVec3 forward = cam.look_at - cam.position;
     if (glm::length(forward) == 0.0) c.fail("look_at", "equals the camera position");
     if (glm::length(glm::cross(forward, cam.up)) == 0.0) c.fail("up", "is parallel to the viewing direction");
-    c.check_unused({"type", "position", "look_at", "up", "fov_y", "aperture_radius", "focus_distance", "blades"});
+    if (c.has("motion")) {
+      const auto& a = c.value("motion");
+      if (!a.is_array() || a.size() < 2) c.fail("motion", "expected an array of at least 2 poses");
+      for (size_t i = 0; i < a.size(); ++i) {
+        JsonObject k(a[i], file, fmt::format("{}[{}]", c.child_path("motion"), i));
+        CameraKey key;
+        key.time = k.get_number("time");
+        key.position = k.get_vec3("position");
+        key.look_at = k.get_vec3("look_at");
+        key.up = k.get_vec3("up", DVec3(0, 1, 0));
+        if (glm::length(glm::cross(key.look_at - key.position, key.up)) == 0.0) k.fail("up", "is parallel to the viewing direction");
+        if (!cam.motion.empty() && !(key.time > cam.motion.back().time)) k.fail("time", "poses must be in increasing time");
+        k.check_unused({"time", "position", "look_at", "up"});
+        cam.motion.push_back(key);
+      }
+    }
+    c.check_unused({"type", "position", "look_at", "up", "fov_y", "aperture_radius", "focus_distance", "blades", "motion"});
   }
 
   void render(JsonObject r) {
@@ -72,11 +88,18 @@ struct Parser {
     }
     s.light_samples = int(r.get_int("light_samples", s.light_samples, 0, 4096));
     s.glossy_samples = int(r.get_int("glossy_samples", s.glossy_samples, 1, 4096));
+    if (r.has("shutter")) {
+      const auto& a = r.value("shutter");
+      if (!a.is_array() || a.size() != 2 || !a[0].is_number() || !a[1].is_number()) r.fail("shutter", "expected [open, close] in seconds");
+      s.shutter_open = a[0].get<double>();
+      s.shutter_close = a[1].get<double>();
+      if (!(s.shutter_close >= s.shutter_open)) r.fail("shutter", "close must not be before open");
+    }
     if (r.has("light_sampling")) {
       const std::string ls = r.get_string("light_sampling");
       if (!parse_light_sampling(ls, s.light_sampling)) r.fail("light_sampling", fmt::format("unknown strategy \"{}\" (expected area or solid-angle)", ls));
     }
-    r.check_unused({"width", "height", "spp", "max_depth", "seed", "background", "sampler", "filter", "light_samples", "light_sampling", "glossy_samples"});
+    r.check_unused({"width", "height", "spp", "max_depth", "seed", "background", "sampler", "filter", "light_samples", "light_sampling", "glossy_samples", "shutter"});
   }
 
   void material(const std::string& name, JsonObject m) {
@@ -163,6 +186,34 @@ struct Parser {
     return out;
   }
 
+  /// Rigid motion keys: [{"time": t, "translate": v, "rotate": {"axis", "degrees"}, "scale": s}, ...]
+  std::vector<TransformKey> read_motion(JsonObject& s) {
+    const auto& a = s.value("motion");
+    if (!a.is_array() || a.size() < 2) s.fail("motion", "expected an array of at least 2 keys");
+    std::vector<TransformKey> keys;
+    for (size_t i = 0; i < a.size(); ++i) {
+      JsonObject k(a[i], file, fmt::format("{}[{}]", s.child_path("motion"), i));
+      TransformKey key;
+      key.time = k.get_number("time");
+      key.translation = k.get_vec3("translate", DVec3(0.0));
+      if (k.has("rotate")) {
+        JsonObject r = k.object("rotate");
+        const DVec3 axis = r.get_vec3("axis");
+        if (glm::length(axis) == 0.0) r.fail("axis", "rotation axis has zero length");
+        key.rotation = glm::angleAxis(glm::radians(r.get_number("degrees")), glm::normalize(axis));
+        r.check_unused({"axis", "degrees"});
+      }
+      if (k.has("scale")) {
+        const auto& sc = k.value("scale");
+        key.scale = sc.is_number() ? DVec3(sc.get<double>()) : json_vec3(sc, file, k.child_path("scale"));
+      }
+      if (!keys.empty() && !(key.time > keys.back().time)) k.fail("time", "keys must be in increasing time");
+      k.check_unused({"time", "translate", "rotate", "scale"});
+      keys.push_back(key);
+    }
+    return keys;
+  }
+
   TriangleMesh inline_mesh(JsonObject& s) {
     TriangleMesh mesh;
     mesh.positions = vec3_list(s, "positions");
@@ -177,6 +228,22 @@ struct Parser {
     if (s.has("normals")) {
       mesh.normals = vec3_list(s, "normals");
       if (mesh.normals.size() != mesh.positions.size()) s.fail("normals", "needs one normal per position");
+    }
+    if (s.has("motion_positions")) {
+      // vertex motion: positions at evenly spaced times over the shutter
+      const auto& steps = s.value("motion_positions");
+      if (!steps.is_array() || steps.size() < 2) s.fail("motion_positions", "expected at least 2 arrays of positions");
+      for (size_t k = 0; k < steps.size(); ++k) {
+        std::vector<Vec3> step;
+        if (!steps[k].is_array()) s.fail("motion_positions", fmt::format("step {} is not an array", k));
+        for (size_t i = 0; i < steps[k].size(); ++i) {
+          step.emplace_back(json_vec3(steps[k][i], file, fmt::format("{}[{}][{}]", s.child_path("motion_positions"), k, i)));
+        }
+        if (step.size() != mesh.positions.size()) {
+          s.fail("motion_positions", fmt::format("step {} has {} positions, expected {}", k, step.size(), mesh.positions.size()));
+        }
+        mesh.motion_positions.push_back(std::move(step));
+      }
     }
     return mesh;
   }
@@ -198,6 +265,10 @@ struct Parser {
     const std::string type = s.get_string("type");
     if (type != "gltf" || s.has("material")) shape.material = material_ref(s);
     shape.world_from_object = read_transform(s, file);
+    if (s.has("motion")) {
+      if (s.has("transform")) s.fail("motion", "a shape has either a transform or motion keys, not both");
+      shape.motion = read_motion(s);
+    }
     if (type == "sphere") {
       Sphere sphere;
       sphere.center = s.get_vec3("center", DVec3(0.0));
@@ -206,7 +277,7 @@ struct Parser {
       shape.kind = GeometryKind::Sphere;
       shape.geometry = uint32_t(scene.spheres.size());
       scene.spheres.push_back(sphere);
-      s.check_unused({"type", "name", "material", "transform", "center", "radius"});
+      s.check_unused({"type", "name", "material", "transform", "motion", "center", "radius"});
     } else if (type == "disk") {
       Disk disk;
       disk.center = s.get_vec3("center", DVec3(0.0));
@@ -218,18 +289,18 @@ struct Parser {
       shape.kind = GeometryKind::Disk;
       shape.geometry = uint32_t(scene.disks.size());
       scene.disks.push_back(disk);
-      s.check_unused({"type", "name", "material", "transform", "center", "normal", "radius"});
+      s.check_unused({"type", "name", "material", "transform", "motion", "center", "normal", "radius"});
     } else if (type == "quad") {
       const std::vector<Vec3> v = vec3_list(s, "vertices");
       if (v.size() != 4) s.fail("vertices", "a quad needs 4 vertices");
       if (glm::length(glm::cross(v[1] - v[0], v[3] - v[0])) == 0.0f) s.fail("vertices", "the quad has zero area");
       shape.geometry = add_mesh(make_quad_mesh(v[0], v[1], v[2], v[3]));
-      s.check_unused({"type", "name", "material", "transform", "vertices"});
+      s.check_unused({"type", "name", "material", "transform", "motion", "vertices"});
     } else if (type == "box") {
       const DVec3 lo = s.get_vec3("min"), hi = s.get_vec3("max");
       if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) s.fail("max", "must be greater than min on every axis");
       shape.geometry = add_mesh(make_box_mesh(Vec3(lo), Vec3(hi)));
-      s.check_unused({"type", "name", "material", "transform", "min", "max"});
+      s.check_unused({"type", "name", "material", "transform", "motion", "min", "max"});
     } else if (type == "gltf") {
       const std::string rel = s.get_string("file");
       const std::string path = (std::filesystem::path(base_dir) / rel).lexically_normal().string();
@@ -239,7 +310,7 @@ struct Parser {
       return;  // the file's own shapes and materials were added
     } else if (type == "mesh") {
       shape.geometry = s.has("file") ? obj_mesh(s) : add_mesh(inline_mesh(s));
-      s.check_unused({"type", "name", "material", "transform", "file", "positions", "indices", "normals"});
+      s.check_unused({"type", "name", "material", "transform", "motion", "file", "positions", "indices", "normals", "motion_positions"});
     } else {
       s.fail("type", fmt::format("unknown shape type \"{}\" (expected sphere, disk, quad, box, mesh or gltf)", type));
     }

@@ -55,6 +55,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   auto last_report = start;
 
   const PixelFilter& filter = options.filter;
+  const bool moving = scene.has_motion();
   const bool own_pixel_only = filter.kind == FilterKind::Box && filter.radius <= 0.5f;
   // samples of pixels this far outside a tile still reach its pixels through the filter
   const int margin = own_pixel_only ? 0 : int(std::ceil(filter.radius - 0.5f));
@@ -71,11 +72,12 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
         const bool inside = sx >= x0 && sx < x1 && sy >= y0 && sy < y1;
         for (int s = 0; s < rs.spp; ++s) {
           sampler.start(sx, sy, s);
-          const Vec2 jitter = sampler.get_2d();
+          const Vec2 jitter = sampler.get_2d_at(Sampler::pixel_dimension);
           const float px = float(sx) + jitter.x, py = float(sy) + jitter.y;
-          // lens samples only for cameras with an aperture
-          const Vec2 lens = camera.has_aperture() ? sampler.get_2d() : Vec2(0.5f);
-          Rgb l = integrator.li(camera.generate(px, py, lens), sampler, state.counts, state.stack);
+          // lens and time samples only for scenes that use them
+          const Vec2 lens = camera.has_aperture() ? sampler.get_2d_at(Sampler::lens_dimension) : Vec2(0.5f);
+          const float time = moving ? sampler.get_1d_at(Sampler::time_dimension) : 0.0f;
+          Rgb l = integrator.li(camera.generate(px, py, lens, time), sampler, state.counts, state.stack);
           if (!is_finite(l)) {
             if (inside) ++state.counts.nonfinite_samples;
             l = Rgb(0.0f);

@@ -134,7 +134,7 @@ const char* sampler_name(SamplerKind kind) {
 void Sampler::start(int px, int py, int sample_index) {
   m_pixel_hash = hash_combine(hash_combine(hash_u32(m_seed), uint32_t(px)), uint32_t(py));
   m_sample = uint32_t(sample_index);
-  m_dimension = 0;
+  m_dimension = first_free_dimension;
 }
 
 float Sampler::get_1d_at(uint32_t dimension, uint32_t sub, uint32_t count) const {

@@ -29,6 +29,19 @@ CameraRays::CameraRays(const Camera& camera, int width, int height) {
   }
 }
 
+CameraRays::CameraRays(const Camera& camera, int width, int height, double open, double close, const DVec3& origin)
+    : CameraRays(camera, width, height) {
+  if (camera.motion.size() < 2 || !(close > open)) return;
+  for (const CameraKey& k : camera.motion) {
+    const DVec3 f = glm::normalize(k.look_at - k.position);
+    const DVec3 r = glm::normalize(glm::cross(f, k.up));
+    const DVec3 u = glm::cross(r, f);
+    m_key_times.push_back(float((k.time - open) / (close - open)));
+    m_key_positions.push_back(Vec3(k.position - origin));
+    m_key_orientations.push_back(glm::quat_cast(Mat3(Vec3(r), Vec3(u), Vec3(-f))));
+  }
+}
+
 Vec2 sample_aperture(const Vec2& u, int blades) {
   if (blades >= 3) {
     // a triangle of the polygon by u.x, then a uniform point in it
@@ -54,26 +67,41 @@ Vec2 sample_aperture(const Vec2& u, int blades) {
   return Vec2(r * std::cos(phi), r * std::sin(phi));
 }
 
-Ray CameraRays::generate(float x, float y, const Vec2& lens) const {
+Ray CameraRays::generate(float x, float y, const Vec2& lens, float time) const {
   const float sx = (2.0f * x * m_inv_width - 1.0f) * m_half_x;
   const float sy = (1.0f - 2.0f * y * m_inv_height) * m_half_y;
+  Vec3 forward = m_forward, right = m_right, up = m_up, eye(0.0f);
+  if (!m_key_times.empty()) {
+    // the pose at this time: positions linearly, orientations by slerp
+    size_t i = 0;
+    while (i + 2 < m_key_times.size() && time > m_key_times[i + 1]) ++i;
+    const float span = m_key_times[i + 1] - m_key_times[i];
+    const float f = span > 0.0f ? std::clamp((time - m_key_times[i]) / span, 0.0f, 1.0f) : 0.0f;
+    eye = glm::mix(m_key_positions[i], m_key_positions[i + 1], f);
+    const Mat3 basis = glm::mat3_cast(glm::slerp(m_key_orientations[i], m_key_orientations[i + 1], f));
+    right = basis[0];
+    up = basis[1];
+    forward = -basis[2];
+  }
   Ray ray;
+  ray.time = time;
   if (m_projection == Projection::Perspective) {
     ray.o = Vec3(0.0f);
-    ray.d = glm::normalize(m_forward + sx * m_right + sy * m_up);
+    ray.d = glm::normalize(forward + sx * right + sy * up);
     if (m_aperture > 0.0f) {
       // thin lens: every ray through the lens meets the pinhole ray on the focal plane
-      const Vec3 focus = ray.d * (m_focus / glm::dot(ray.d, m_forward));
+      const Vec3 focus = ray.d * (m_focus / glm::dot(ray.d, forward));
       const Vec2 l = m_aperture * sample_aperture(lens, m_blades);
-      ray.o = l.x * m_right + l.y * m_up;
+      ray.o = l.x * right + l.y * up;
       ray.d = glm::normalize(focus - ray.o);
     }
-    ray.tmin = m_near / glm::dot(ray.d, m_forward);
+    ray.tmin = m_near / glm::dot(ray.d, forward);
   } else {
-    ray.o = sx * m_right + sy * m_up;
-    ray.d = m_forward;
+    ray.o = sx * right + sy * up;
+    ray.d = forward;
     ray.tmin = m_near;
   }
+  ray.o += eye;
   return ray;
 }
 

@@ -16,6 +16,7 @@ struct CompiledMesh {
   std::vector<Vec2> uvs;
   std::vector<Vec4> tangents;
   std::vector<uint32_t> indices;
+  std::vector<std::vector<Vec3>> motion_steps;  // vertex motion, each padded like positions
   size_t vertex_count() const { return positions.empty() ? 0 : positions.size() - 1; }
 };
 
@@ -28,7 +29,11 @@ struct CompiledObject {
   Mat4 render_from_object{1.0f};
   Mat4 object_from_render{1.0f};
   Mat3 normal_from_object{1.0f};  // inverse transpose of the linear part
+  std::vector<InstanceStep> motion;  // rigid motion steps over the shutter (render space)
 };
+
+/// The transform of a moving instance at ray time t in [0, 1], interpolated as Embree does.
+Mat4 motion_transform(const std::vector<InstanceStep>& steps, float t);
 
 /// What an alpha-tested mesh's filter needs: its uvs and its material's coverage.
 struct AlphaCoverage {
@@ -50,6 +55,7 @@ struct Scene::Compiled {
   std::vector<CompiledObject> objects;
   std::vector<RenderLight> lights;
   CameraRays camera;
+  bool motion = false;
   EmbreeAccel accel;
 
   explicit Compiled(const AccelOptions& options) : accel(options) {}

@@ -26,10 +26,24 @@ bool is_similarity(const DMat4& m, double& scale) {
          std::abs(glm::dot(c1, c2)) <= tol * l1 && l0 > 0.0;
 }
 
-CompiledMesh object_space_mesh(const TriangleMesh& mesh) {
+std::vector<std::vector<Vec3>> padded_steps(const TriangleMesh& mesh, bool moving, const DMat4* m) {
+  std::vector<std::vector<Vec3>> steps;
+  if (!moving) return steps;
+  for (const auto& step : mesh.motion_positions) {
+    std::vector<Vec3> out;
+    out.reserve(step.size() + 1);
+    for (const Vec3& p : step) out.push_back(m ? Vec3(DVec3(*m * glm::dvec4(DVec3(p), 1.0))) : p);
+    out.emplace_back(0.0f);
+    steps.push_back(std::move(out));
+  }
+  return steps;
+}
+
+CompiledMesh object_space_mesh(const TriangleMesh& mesh, bool vertex_motion) {
   CompiledMesh out;
   out.positions = mesh.positions;
   out.positions.emplace_back(0.0f);
+  out.motion_steps = padded_steps(mesh, vertex_motion, nullptr);
   out.normals = mesh.normals;
   out.uvs = mesh.uvs;
   out.tangents = mesh.tangents;
@@ -39,8 +53,9 @@ CompiledMesh object_space_mesh(const TriangleMesh& mesh) {
 
 /// Applies m (double precision) to every vertex; reverses the winding when m mirrors, so the
 /// front side stays the one the author meant.
-CompiledMesh baked_mesh(const TriangleMesh& mesh, const DMat4& m) {
+CompiledMesh baked_mesh(const TriangleMesh& mesh, const DMat4& m, bool vertex_motion) {
   CompiledMesh out;
+  out.motion_steps = padded_steps(mesh, vertex_motion, &m);
   out.positions.reserve(mesh.positions.size() + 1);
   for (const Vec3& p : mesh.positions) out.positions.emplace_back(DVec3(m * glm::dvec4(DVec3(p), 1.0)));
   out.positions.emplace_back(0.0f);
@@ -67,7 +82,32 @@ CompiledMesh baked_mesh(const TriangleMesh& mesh, const DMat4& m) {
 }
 
 AccelMesh accel_view(const CompiledMesh& m, const AlphaTest* alpha) {
-  return {m.positions.data(), m.vertex_count(), m.indices.data(), m.indices.size() / 3, alpha};
+  AccelMesh a{m.positions.data(), m.vertex_count(), m.indices.data(), m.indices.size() / 3, alpha, {}};
+  for (const auto& step : m.motion_steps) a.motion_steps.push_back(step.data());
+  return a;
+}
+
+/// Rigid motion steps over the shutter: two when the keys are exactly the shutter's ends,
+/// otherwise nine samples of the interpolated keys.
+std::vector<InstanceStep> motion_steps(const Shape& shape, double open, double close, const DVec3& origin) {
+  const auto& keys = shape.motion;
+  const bool ends = keys.size() == 2 && keys[0].time == open && keys[1].time == close;
+  const int n = ends ? 2 : 9;
+  std::vector<InstanceStep> steps;
+  for (int i = 0; i < n; ++i) {
+    const TransformKey k = interpolate_keys(keys, open + (close - open) * double(i) / double(n - 1));
+    const glm::dquat q = glm::normalize(k.rotation);
+    steps.push_back({Vec3(k.scale), Vec4(float(q.x), float(q.y), float(q.z), float(q.w)), Vec3(k.translation - origin)});
+  }
+  return steps;
+}
+
+void set_motion(CompiledObject& object, std::vector<InstanceStep> steps) {
+  object.instanced = true;
+  object.motion = std::move(steps);
+  object.render_from_object = motion_transform(object.motion, 0.0f);
+  object.object_from_render = glm::inverse(object.render_from_object);
+  object.normal_from_object = glm::transpose(glm::inverse(Mat3(object.render_from_object)));
 }
 
 /// Alpha coverage at a hit: MASK keeps alpha >= cutoff, BLEND keeps a hash-chosen fraction alpha.
@@ -114,20 +154,21 @@ SceneSummary Scene::summary() const {
       ++uses[shape.geometry];
       const TriangleMesh& mesh = meshes[shape.geometry];
       s.triangles += mesh.triangle_count();
-      for (const Vec3& p : mesh.positions) s.bounds.extend(DVec3(shape.world_from_object * glm::dvec4(DVec3(p), 1.0)));
+      const DMat4 w = shape.world_at(render.shutter_open);
+      for (const Vec3& p : mesh.positions) s.bounds.extend(DVec3(w * glm::dvec4(DVec3(p), 1.0)));
     } else if (shape.kind == GeometryKind::Disk) {
       ++s.disks;
       const Disk& d = disks[shape.geometry];
       for (int corner = 0; corner < 8; ++corner) {
         const DVec3 o(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
-        s.bounds.extend(DVec3(shape.world_from_object * glm::dvec4(d.center + d.radius * o, 1.0)));
+        s.bounds.extend(DVec3(shape.world_at(render.shutter_open) * glm::dvec4(d.center + d.radius * o, 1.0)));
       }
     } else {
       ++s.spheres;
       const Sphere& sp = spheres[shape.geometry];
       for (int corner = 0; corner < 8; ++corner) {
         const DVec3 o(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
-        s.bounds.extend(DVec3(shape.world_from_object * glm::dvec4(sp.center + sp.radius * o, 1.0)));
+        s.bounds.extend(DVec3(shape.world_at(render.shutter_open) * glm::dvec4(sp.center + sp.radius * o, 1.0)));
       }
     }
   }
@@ -138,10 +179,28 @@ SceneSummary Scene::summary() const {
   return s;
 }
 
+Mat4 motion_transform(const std::vector<InstanceStep>& steps, float t) {
+  const float u = std::clamp(t, 0.0f, 1.0f) * float(steps.size() - 1);
+  const size_t i = std::min(size_t(u), steps.size() - 2);
+  const float f = u - float(i);
+  const InstanceStep& a = steps[i];
+  const InstanceStep& b = steps[i + 1];
+  const glm::quat qa(a.rotation.w, a.rotation.x, a.rotation.y, a.rotation.z), qb(b.rotation.w, b.rotation.x, b.rotation.y, b.rotation.z);
+  Mat4 m = glm::mat4_cast(glm::slerp(qa, qb, f));
+  const Vec3 s = glm::mix(a.scale, b.scale, f);
+  m[0] *= s.x;
+  m[1] *= s.y;
+  m[2] *= s.z;
+  m[3] = Vec4(glm::mix(a.translation, b.translation, f), 1.0f);
+  return m;
+}
+
 void Scene::commit(const AccelOptions& options) {
   auto c = std::make_unique<Compiled>(options);
-  c->origin = camera.position;
+  c->origin = camera.motion.empty() ? camera.position : camera.motion.front().position;
   const DMat4 render_from_world = glm::translate(DMat4(1.0), -c->origin);
+  const bool shutter = render.shutter_close > render.shutter_open;
+  c->motion = shutter && camera.motion.size() >= 2;
 
   std::vector<int> uses(meshes.size(), 0);
   size_t sphere_count = 0;
@@ -167,19 +226,47 @@ void Scene::commit(const AccelOptions& options) {
     CompiledObject object;
     object.kind = shape.kind;
     object.material = shape.material;
-    const DMat4 m = render_from_world * shape.world_from_object;
+    const DMat4 m = render_from_world * shape.world_at(render.shutter_open);
+    const bool moving = shutter && shape.motion.size() >= 2;
+    c->motion |= moving;
+    if (moving) {
+      // a moving shape is its own prototype, placed by an instance with motion steps
+      uint32_t prototype = 0;
+      object.geometry = uint32_t(shape.kind == GeometryKind::Mesh ? c->meshes.size()
+                                 : shape.kind == GeometryKind::Sphere ? c->spheres.size() : c->disks.size());
+      if (shape.kind == GeometryKind::Mesh) {
+        const TriangleMesh& mesh = meshes[shape.geometry];
+        const bool vertex_motion = shutter && mesh.motion_positions.size() >= 2;
+        c->meshes.push_back(object_space_mesh(mesh, vertex_motion));
+        prototype = c->accel.add_mesh_prototype(accel_view(c->meshes.back(), alpha_test(c->meshes.back(), shape.material)));
+      } else if (shape.kind == GeometryKind::Sphere) {
+        const Sphere& sphere = spheres[shape.geometry];
+        c->spheres.push_back({Vec3(sphere.center), float(sphere.radius)});
+        prototype = c->accel.add_sphere_prototype(&c->spheres.back());
+      } else {
+        const Disk& disk = disks[shape.geometry];
+        c->disks.push_back({Vec3(disk.center), Vec3(glm::normalize(disk.normal)), float(disk.radius)});
+        prototype = c->accel.add_disk_prototype(&c->disks.back());
+      }
+      set_motion(object, motion_steps(shape, render.shutter_open, render.shutter_close, c->origin));
+      c->accel.add_motion_instance(id, prototype, object.motion);
+      c->objects.push_back(object);
+      continue;
+    }
     if (shape.kind == GeometryKind::Mesh) {
       const TriangleMesh& mesh = meshes[shape.geometry];
+      const bool vertex_motion = shutter && mesh.motion_positions.size() >= 2;
+      c->motion |= vertex_motion;
       if (uses[shape.geometry] == 1) {
         object.geometry = uint32_t(c->meshes.size());
-        c->meshes.push_back(baked_mesh(mesh, m));
+        c->meshes.push_back(baked_mesh(mesh, m, vertex_motion));
         c->accel.add_mesh(id, accel_view(c->meshes.back(), alpha_test(c->meshes.back(), shape.material)));
       } else {
         const int alpha_key = materials[shape.material].alpha_mode == AlphaMode::Opaque ? -1 : int(shape.material);
         auto it = prototypes.find({shape.geometry, alpha_key});
         if (it == prototypes.end()) {
           const uint32_t compiled = uint32_t(c->meshes.size());
-          c->meshes.push_back(object_space_mesh(mesh));
+          c->meshes.push_back(object_space_mesh(mesh, vertex_motion));
           const AccelMesh view = accel_view(c->meshes.back(), alpha_test(c->meshes.back(), shape.material));
           it = prototypes.emplace(std::make_pair(shape.geometry, alpha_key),
                                   std::make_pair(c->accel.add_mesh_prototype(view), compiled)).first;
@@ -238,7 +325,7 @@ void Scene::commit(const AccelOptions& options) {
     r.range = light.range;
     c->lights.push_back(r);
   }
-  c->camera = CameraRays(camera, render.width, render.height);
+  c->camera = CameraRays(camera, render.width, render.height, render.shutter_open, render.shutter_close, c->origin);
   m_compiled = std::move(c);
 }
 
@@ -254,6 +341,10 @@ void Scene::build_emitters(Compiled& c, const DMat4& render_from_world) const {
     e.texture = mat.emission_texture;
     e.two_sided = mat.back_face == BackFace::Shade;
     e.object = id;
+    if (!object.motion.empty() || (shape.kind == GeometryKind::Mesh && !c.meshes[object.geometry].motion_steps.empty())) {
+      warn_once("emitter-moving", "a moving emissive shape is visible but not sampled as a light");
+      continue;
+    }
     if (shape.kind != GeometryKind::Mesh && object.instanced) {
       warn_once("emitter-ellipsoid", "an emissive sphere or disk under a non-uniform scale is visible but not sampled as a light");
       continue;
@@ -269,7 +360,7 @@ void Scene::build_emitters(Compiled& c, const DMat4& render_from_world) const {
       e.radius = c.disks[object.geometry].radius;
     } else {
       const TriangleMesh& mesh = meshes[shape.geometry];
-      const DMat4 m = render_from_world * shape.world_from_object;
+      const DMat4 m = render_from_world * shape.world_at(render.shutter_open);
       const bool mirrored = glm::determinant(glm::dmat3(m)) < 0.0;
       auto at = [&](uint32_t i) { return DVec3(m * glm::dvec4(DVec3(mesh.positions[i]), 1.0)); };
       const bool quad = mesh.positions.size() == 4 && mesh.indices == std::vector<uint32_t>{0, 1, 2, 0, 2, 3};
@@ -307,6 +398,7 @@ void Scene::build_emitters(Compiled& c, const DMat4& render_from_world) const {
 }
 
 DVec3 Scene::render_origin() const { return m_compiled->origin; }
+bool Scene::has_motion() const { return m_compiled->motion; }
 const std::vector<RenderLight>& Scene::render_lights() const { return m_compiled->lights; }
 const std::vector<Emitter>& Scene::emitters() const { return m_compiled->emitters; }
 const std::vector<float>& Scene::emitter_power_cdf() const { return m_compiled->emitter_cdf; }

@@ -4,6 +4,8 @@
 
 #include "scene/compiled_scene.h"
 
+#include <algorithm>
+
 namespace lancer {
 namespace {
 
@@ -12,10 +14,19 @@ Vec3 normalize_or(const Vec3& v, const Vec3& fallback) {
   return len2 > 0.0f && std::isfinite(len2) ? v / std::sqrt(len2) : fallback;
 }
 
+/// Vertex i of a mesh at ray time t (linear between its motion steps, as Embree).
+Vec3 vertex_at(const CompiledMesh& mesh, uint32_t i, float t) {
+  if (mesh.motion_steps.empty()) return mesh.positions[i];
+  const float u = std::clamp(t, 0.0f, 1.0f) * float(mesh.motion_steps.size() - 1);
+  const size_t k = std::min(size_t(u), mesh.motion_steps.size() - 2);
+  const float f = u - float(k);
+  return (1.0f - f) * mesh.motion_steps[k][i] + f * mesh.motion_steps[k + 1][i];
+}
+
 /// Point and error bound on a triangle from barycentrics (pbrt-v3, section 3.9.4).
-void triangle_point(const CompiledMesh& mesh, uint32_t prim, float u, float v, SurfaceInteraction& si) {
+void triangle_point(const CompiledMesh& mesh, uint32_t prim, float u, float v, float time, SurfaceInteraction& si) {
   const uint32_t i0 = mesh.indices[3 * prim], i1 = mesh.indices[3 * prim + 1], i2 = mesh.indices[3 * prim + 2];
-  const Vec3 &p0 = mesh.positions[i0], &p1 = mesh.positions[i1], &p2 = mesh.positions[i2];
+  const Vec3 p0 = vertex_at(mesh, i0, time), p1 = vertex_at(mesh, i1, time), p2 = vertex_at(mesh, i2, time);
   const float b0 = 1.0f - u - v;
   si.p = b0 * p0 + u * p1 + v * p2;
   si.p_error = gamma_bound(7) * (glm::abs(b0 * p0) + glm::abs(u * p1) + glm::abs(v * p2));
@@ -78,13 +89,24 @@ void to_render_space(const CompiledObject& o, SurfaceInteraction& si) {
 bool Scene::intersect(const Ray& ray, SurfaceInteraction& si) const {
   RawHit hit;
   if (!m_compiled->accel.intersect(ray, hit)) return false;
-  const CompiledObject& object = m_compiled->objects[hit.object];
+  const CompiledObject* object_ptr = &m_compiled->objects[hit.object];
+  CompiledObject at_time;
+  if (!object_ptr->motion.empty()) {
+    // a moving instance: its transform at this ray's time
+    at_time = *object_ptr;
+    at_time.render_from_object = motion_transform(at_time.motion, ray.time);
+    at_time.object_from_render = glm::inverse(at_time.render_from_object);
+    at_time.normal_from_object = glm::transpose(glm::inverse(Mat3(at_time.render_from_object)));
+    object_ptr = &at_time;
+  }
+  const CompiledObject& object = *object_ptr;
+  si.time = ray.time;
   si.t = hit.t;
   si.material = object.material;
   si.object = hit.object;
   si.primitive = hit.primitive;
   if (object.kind == GeometryKind::Mesh) {
-    triangle_point(m_compiled->meshes[object.geometry], hit.primitive, hit.u, hit.v, si);
+    triangle_point(m_compiled->meshes[object.geometry], hit.primitive, hit.u, hit.v, ray.time, si);
   } else {
     Vec3 p = ray.at(hit.t);
     if (object.instanced) p = Vec3(object.object_from_render * Vec4(p, 1.0f));

@@ -270,5 +270,36 @@ TEST(GltfNative, NativeSceneIncludesAGltfAssetWithATransform) {
   EXPECT_TRUE(s.lights.empty());  // an included asset brings its own lights only
 }
 
+TEST(GltfAnimation, NodeAnimationsAreSampledOverTheShutter) {
+  GltfFixture f;
+  f.triangle_mesh(triangle);
+  f.root({{"mesh", 0}, {"translation", {0, 0, 0}}});
+  // translation from x = 0 at t = 0 to x = 4 at t = 2 (LINEAR), and a STEP rotation
+  const float times[] = {0.0f, 2.0f};
+  const float values[] = {0, 0, 0, 4, 0, 0};
+  const int tv = f.view(times, sizeof times), vv = f.view(values, sizeof values);
+  const int in = f.accessor({{"bufferView", tv}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}});
+  const int out = f.accessor({{"bufferView", vv}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}});
+  nlohmann::json sampler = {{"input", in}, {"output", out}, {"interpolation", "LINEAR"}};
+  nlohmann::json channel = {{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}};
+  nlohmann::json animation;
+  animation["samplers"] = nlohmann::json::array({sampler});
+  animation["channels"] = nlohmann::json::array({channel});
+  f.j["animations"] = nlohmann::json::array({animation});
+  GltfOptions still;
+  still.shutter_open = still.shutter_close = 1.0;  // the scene as it is at t = 1
+  const Scene a = load(f, "anim-still", still);
+  EXPECT_TRUE(a.shapes[0].motion.empty());
+  EXPECT_NEAR(a.shapes[0].world_from_object[3][0], 2.0, 1e-9);
+  GltfOptions blur;
+  blur.shutter_open = 0.5;
+  blur.shutter_close = 1.5;
+  const Scene b = load(f, "anim-blur", blur);
+  ASSERT_EQ(b.shapes[0].motion.size(), 9u);
+  EXPECT_NEAR(b.shapes[0].motion.front().translation.x, 1.0, 1e-6);
+  EXPECT_NEAR(b.shapes[0].motion.back().translation.x, 3.0, 1e-6);
+  EXPECT_DOUBLE_EQ(b.render.shutter_close, 1.5);
+}
+
 }  // namespace
 }  // namespace lancer

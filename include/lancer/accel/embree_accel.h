@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace lancer {
 
@@ -23,6 +24,15 @@ struct AccelMesh {
   const uint32_t* indices = nullptr;
   size_t triangle_count = 0;
   const AlphaTest* alpha = nullptr;  // must outlive the accel; nullptr = opaque
+  std::vector<const Vec3*> motion_steps;  // vertex motion: positions per time step (padded like positions)
+};
+
+/// One time step of a moving instance: T(translation) R(rotation) S(scale); Embree
+/// interpolates scale and translation linearly and the rotation by slerp.
+struct InstanceStep {
+  Vec3 scale{1.0f};
+  Vec4 rotation{0.0f, 0.0f, 0.0f, 1.0f};  // quaternion x, y, z, w
+  Vec3 translation{0.0f};
 };
 
 /// An analytic sphere; its address must stay valid for the accel's lifetime.
@@ -73,6 +83,8 @@ class EmbreeAccel {
   uint32_t add_disk_prototype(const AccelDisk* disk);
   /// render_from_object is a column-major 3x4 affine matrix (12 floats).
   void add_instance(uint32_t object, uint32_t prototype, const float* render_from_object);
+  /// A moving instance with steps evenly spaced over ray times [0, 1].
+  void add_motion_instance(uint32_t object, uint32_t prototype, const std::vector<InstanceStep>& steps);
 
   /// Builds the BVHs; no add_* after this.
   void commit();

@@ -12,6 +12,7 @@ struct Ray {
   Vec3 d{0.0f, 0.0f, -1.0f};
   float tmin = 0.0f;  // camera near clipping; secondary rays start at 0 (their origins are offset)
   float tmax = std::numeric_limits<float>::infinity();
+  float time = 0.0f;  // in [0, 1] over the shutter interval; secondary rays keep their parent's
 
   Vec3 at(float t) const { return o + t * d; }
 };

@@ -13,6 +13,8 @@ struct GltfOptions {
   std::string camera;                 // camera name or index; empty = the first camera met
   bool default_lights = true;         // add the default light rig to files with no light at all
   bool ignore_required_extensions = false;
+  double shutter_open = 0.0;          // seconds: node animations are sampled over [open, close]
+  double shutter_close = 0.0;         // (equal: the scene as it is at `open`)
 };
 
 /// Loads a glTF file as a whole scene (camera, lights, default light rig when needed).

@@ -33,6 +33,7 @@ inline Ray spawn_ray(const SurfaceInteraction& si, const Vec3& w, const OffsetPo
   Ray r;
   r.o = offset_ray_origin(si, w, policy);
   r.d = w;
+  r.time = si.time;
   return r;
 }
 
@@ -42,6 +43,7 @@ inline Ray spawn_ray_to(const SurfaceInteraction& si, const Vec3& target, const 
   Ray r;
   r.o = offset_ray_origin(si, target - si.p, policy);
   r.d = target - r.o;
+  r.time = si.time;
   if (policy.fixed_epsilon > 0.0f) {
     r.tmax = 1.0f - policy.fixed_epsilon / glm::length(r.d);
   } else {

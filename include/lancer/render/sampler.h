@@ -26,6 +26,10 @@ class Sampler {
  public:
   Sampler(SamplerKind kind, int spp, uint32_t seed) : m_kind(kind), m_spp(uint32_t(spp)), m_seed(seed) {}
 
+  /// Fixed dimensions of the camera sample, so a scene that adds a lens or motion keeps the
+  /// light and lobe samples of every other pixel unchanged; the integrator's start after them.
+  static constexpr uint32_t pixel_dimension = 0, lens_dimension = 1, time_dimension = 2, first_free_dimension = 3;
+
   void start(int px, int py, int sample_index);
   /// The next dimension's id; draw from it with get_*_at.
   uint32_t next_dimension() { return m_dimension++; }

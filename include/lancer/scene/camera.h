@@ -5,11 +5,22 @@
 #include "lancer/core/math.h"
 #include "lancer/core/ray.h"
 
+#include <glm/gtc/quaternion.hpp>
+
 #include <cstdint>
+#include <vector>
 
 namespace lancer {
 
 enum class Projection : uint8_t { Perspective, Orthographic };
+
+/// A camera pose at one time (seconds).
+struct CameraKey {
+  double time = 0.0;
+  DVec3 position{0.0};
+  DVec3 look_at{0.0, 0.0, -1.0};
+  DVec3 up{0.0, 1.0, 0.0};
+};
 
 /// The camera as loaded, in world space.
 struct Camera {
@@ -23,6 +34,7 @@ struct Camera {
   float aperture_radius = 0.0f;  // thin lens: 0 = pinhole
   float focus_distance = 0.0f;   // along the view axis; 0 = the distance to look_at
   int blades = 0;                // polygonal aperture with this many blades; 0 = round
+  std::vector<CameraKey> motion;  // poses over the shutter (sorted by time); empty = static
 };
 
 /// Generates primary rays in render space, where the camera sits at the origin.
@@ -31,10 +43,12 @@ class CameraRays {
   CameraRays() = default;
   /// The image aspect is width / height.
   CameraRays(const Camera& camera, int width, int height);
+  /// With motion: the poses at normalised shutter times, relative to the render-space origin.
+  CameraRays(const Camera& camera, int width, int height, double shutter_open, double shutter_close, const DVec3& origin);
 
   /// Ray through film position (x, y) in pixels, (0, 0) = top-left corner of the image;
   /// `lens` in [0,1)^2 picks the point on the aperture (ignored by a pinhole).
-  Ray generate(float x, float y, const Vec2& lens = Vec2(0.5f)) const;
+  Ray generate(float x, float y, const Vec2& lens = Vec2(0.5f), float time = 0.0f) const;
 
   /// Whether rays need lens samples (a thin lens with an aperture).
   bool has_aperture() const { return m_aperture > 0.0f; }
@@ -54,6 +68,10 @@ class CameraRays {
   float m_aperture = 0.0f;
   float m_focus = 1.0f;
   int m_blades = 0;
+  // motion: normalised key times, positions (render space) and orientations
+  std::vector<float> m_key_times;
+  std::vector<Vec3> m_key_positions;
+  std::vector<glm::quat> m_key_orientations;  // columns right, up, -forward
 };
 
 /// A point in the unit disk (concentric mapping), or in the regular n-gon inscribed in it.

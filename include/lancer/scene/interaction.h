@@ -15,6 +15,7 @@ struct SurfaceInteraction {
   Vec2 uv{0.0f};
   Vec4 tangent{0.0f};  // shading tangent (xyz, along +u) and bitangent sign (w); zero when the mesh has none
   float t = 0.0f;      // ray parameter of the hit
+  float time = 0.0f;   // shutter time of the ray that found it
   uint32_t material = 0;
   uint32_t object = 0;
   uint32_t primitive = 0;

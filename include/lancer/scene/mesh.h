@@ -16,6 +16,8 @@ struct TriangleMesh {
   std::vector<Vec2> uvs;         // empty, or one per position
   std::vector<Vec4> tangents;    // empty, or one per position: xyz tangent (along +u), w = bitangent sign
   std::vector<uint32_t> indices; // three per triangle, counter-clockwise = front
+  std::vector<std::vector<Vec3>> motion_positions;  // vertex motion: positions at evenly spaced
+                                                    // times over the shutter (first = positions)
 
   size_t triangle_count() const { return indices.size() / 3; }
 };

@@ -22,6 +22,8 @@ struct RenderSettings {
   int light_samples = 1;                // shadow rays per area light per shading point
   LightSampling light_sampling = LightSampling::SolidAngle;
   int glossy_samples = 4;               // lobe rays at the first glossy hit of a path
+  double shutter_open = 0.0;            // seconds; motion is blurred over [open, close]
+  double shutter_close = 0.0;
 };
 
 }  // namespace lancer

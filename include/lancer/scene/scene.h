@@ -74,6 +74,8 @@ class Scene {
   const std::vector<float>& emitter_power_cdf() const;  // cumulative emitter power, normalised
   int32_t emitter_of_object(uint32_t object) const;     // index into emitters(), or -1
   const CameraRays& camera_rays() const;
+  /// Whether rays need a time: something moves during a shutter interval of non-zero length.
+  bool has_motion() const;
   bool intersect(const Ray& ray, SurfaceInteraction& si) const;
   bool occluded(const Ray& ray) const;
 

@@ -3,6 +3,8 @@
 
 #include "lancer/io/gltf_loader.h"
 
+#include "io/gltf/gltf_animation.h"
+
 #include <tiny_gltf.h>
 
 #include <map>
@@ -24,6 +26,8 @@ struct Context {
   bool camera_found = false;
   Camera camera;
   int camera_aspect_width = 0, camera_aspect_height = 0;  // image size suggested by the camera
+  std::map<int, NodeAnimation> animations;                 // by node
+  std::vector<double> times;                              // sample times (one when nothing moves)
 };
 
 /// "file: materials[2] "Glass"" style location of a glTF element.

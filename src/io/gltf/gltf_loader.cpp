@@ -3,6 +3,7 @@
 #include "lancer/io/gltf_loader.h"
 
 #include "io/gltf/gltf_accessor.h"
+#include "io/gltf/gltf_animation.h"
 #include "io/gltf/gltf_context.h"
 #include "io/gltf/gltf_images.h"
 #include "io/gltf/gltf_mesh_tangents.h"
@@ -12,6 +13,8 @@
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
+#define GLM_ENABLE_EXPERIMENTAL
+#include <glm/gtx/matrix_decompose.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -125,7 +128,23 @@ uint32_t primitive_mesh(Context& c, int mesh_index, int prim_index) {
   return id;
 }
 
-void visit(Context& c, int node_index, const DMat4& parent, std::vector<int>& path) {
+/// World transforms of a node at every sample time; the first is the shutter-open pose.
+using Poses = std::vector<DMat4>;
+
+std::vector<TransformKey> keys_of(const Context& c, const Poses& world) {
+  std::vector<TransformKey> keys;
+  for (size_t k = 0; k < world.size(); ++k) {
+    TransformKey key;
+    key.time = c.times[k];
+    DVec3 skew;
+    glm::dvec4 perspective;
+    glm::decompose(world[k], key.scale, key.rotation, key.translation, skew, perspective);
+    keys.push_back(key);
+  }
+  return keys;
+}
+
+void visit(Context& c, int node_index, const Poses& parent, std::vector<int>& path) {
   if (node_index < 0 || size_t(node_index) >= c.model.nodes.size()) {
     throw SceneError(fmt::format("{}: node {} does not exist", c.file, node_index));
   }
@@ -133,7 +152,13 @@ void visit(Context& c, int node_index, const DMat4& parent, std::vector<int>& pa
     throw SceneError(fmt::format("{}: the node hierarchy has a cycle", gltf::where(c, "nodes", node_index, c.model.nodes[size_t(node_index)].name)));
   }
   const tinygltf::Node& node = c.model.nodes[size_t(node_index)];
-  const DMat4 m = parent * node_transform(node);
+  const auto anim = c.animations.find(node_index);
+  Poses world(parent.size());
+  for (size_t k = 0; k < parent.size(); ++k) {
+    world[k] = parent[k] * (anim == c.animations.end() ? node_transform(node) : gltf::animated_local(node, anim->second, c.times[k]));
+  }
+  const bool moving = std::any_of(world.begin(), world.end(), [&](const DMat4& w) { return w != world[0]; });
+  const DMat4& m = world[0];
   for (int i = 0; i < 16; ++i) {
     if (!std::isfinite(m[i / 4][i % 4])) throw SceneError(gltf::where(c, "nodes", node_index, node.name) + ": transform is not finite");
   }
@@ -153,13 +178,23 @@ void visit(Context& c, int node_index, const DMat4& parent, std::vector<int>& pa
       s.geometry = primitive_mesh(c, node.mesh, int(pi));
       s.material = gltf::material_for(c, gm.primitives[pi].material);
       s.world_from_object = m;
+      if (moving) s.motion = keys_of(c, world);
       c.scene.shapes.push_back(s);
     }
   }
+  const bool had_camera = c.camera_found;
   gltf::read_node_camera(c, node, node_index, m);
+  if (moving && !had_camera && c.camera_found) {
+    // an animated camera: its poses over the shutter
+    for (size_t k = 0; k < world.size(); ++k) {
+      const DVec3 p(world[k] * glm::dvec4(0, 0, 0, 1));
+      c.camera.motion.push_back({c.times[k], p, p + glm::normalize(DVec3(world[k] * glm::dvec4(0, 0, -1, 0))),
+                                 glm::normalize(DVec3(world[k] * glm::dvec4(0, 1, 0, 0)))});
+    }
+  }
   gltf::read_node_light(c, node, node_index, m);
   path.push_back(node_index);
-  for (int child : node.children) visit(c, child, m, path);
+  for (int child : node.children) visit(c, child, world, path);
   path.pop_back();
 }
 
@@ -180,8 +215,14 @@ void read_nodes(Context& c, const DMat4& world_from_file) {
     for (size_t i = 0; i < child.size(); ++i)
       if (!child[i]) roots.push_back(int(i));
   }
+  c.animations = gltf::read_animations(c.model, c.file);
+  c.times = {c.options.shutter_open};
+  if (c.options.shutter_close > c.options.shutter_open && !c.animations.empty()) {
+    c.times.clear();
+    for (int k = 0; k < 9; ++k) c.times.push_back(c.options.shutter_open + (c.options.shutter_close - c.options.shutter_open) * k / 8.0);
+  }
   std::vector<int> path;
-  for (int r : roots) visit(c, r, world_from_file, path);
+  for (int r : roots) visit(c, r, Poses(c.times.size(), world_from_file), path);
 }
 
 /// A camera on the +z side of the bounding box, framing it with a 40 degree field of view.
@@ -232,7 +273,7 @@ bool has_emitters(const Scene& scene) {
 
 void append_gltf(Scene& scene, const std::string& path, const DMat4& world_from_file, const GltfOptions& options) {
   const tinygltf::Model model = read_model(path, options);
-  Context c{model, path, scene, options, {}, {}, {}, {}, false, {}, 0, 0};
+  Context c{model, path, scene, options, {}, {}, {}, {}, false, {}, 0, 0, {}, {}};
   read_nodes(c, world_from_file);
 }
 
@@ -240,7 +281,9 @@ Scene load_gltf(const std::string& path, const GltfOptions& options) {
   Scene scene;
   scene.source = path;
   const tinygltf::Model model = read_model(path, options);
-  Context c{model, path, scene, options, {}, {}, {}, {}, false, {}, 0, 0};
+  Context c{model, path, scene, options, {}, {}, {}, {}, false, {}, 0, 0, {}, {}};
+  scene.render.shutter_open = options.shutter_open;
+  scene.render.shutter_close = options.shutter_close;
   read_nodes(c, DMat4(1.0));
   if (scene.shapes.empty()) throw SceneError(fmt::format("{}: the scene has no triangle meshes", path));
   if (!options.camera.empty() && !c.camera_found) {
