@@ -31,6 +31,8 @@ struct RenderArgs {
   std::optional<float> filter_radius;
   std::optional<int> light_samples, glossy_samples;
   bool no_glossy_mis = false;
+  bool no_terminator_fix = false;
+  bool robust = false;
   std::optional<float> aperture, focus_distance;
   std::vector<double> shutter;
   int tile_size = 16;
@@ -79,9 +81,11 @@ int run_render(const RenderArgs& a) {
   }
   RenderOptions options = render_options_for(rs);
   options.integrator.glossy_mis = !a.no_glossy_mis;
+  options.integrator.terminator_fix = !a.no_terminator_fix;
 
   AccelOptions accel;
   accel.threads = a.threads;
+  accel.robust = a.robust;
   scene.commit(accel);
   const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -117,6 +121,10 @@ int run_render(const RenderArgs& a) {
              "refraction {} ({:.1f} Mrays/s)\n",
              rs.width, rs.height, rs.spp, load_seconds, result.seconds, mega(c.camera), mega(c.shadow),
              mega(c.reflection), mega(c.refraction), double(c.total()) * 1e-6 / result.seconds);
+  if (c.truncated_weight > 1e-6 * double(c.camera)) {
+    fmt::print(stderr, "note: rays cut by --max-depth {} (or below weight {}) carried {:.3g} % of the camera rays' weight\n",
+               rs.max_depth, options.integrator.min_weight, 100.0 * c.truncated_weight / double(c.camera));
+  }
   if (c.nonfinite_samples > 0) {
     fmt::print(stderr, "warning: {} samples had NaN/Inf radiance and were replaced by black\n", c.nonfinite_samples);
   }
@@ -156,6 +164,9 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::Range(0, 4096));
   cmd->add_option("--glossy-samples", args->glossy_samples, "Lobe rays at the first glossy hit of a path (default 4)")
       ->check(CLI::Range(1, 4096));
+  cmd->add_flag("--no-terminator-fix", args->no_terminator_fix,
+                "Shadow rays leave from the flat triangle, not from Hanika's lifted point (for comparison)");
+  cmd->add_flag("--robust", args->robust, "Embree's robust (watertight) traversal, at a cost; see docs/stability.md");
   cmd->add_flag("--no-glossy-mis", args->no_glossy_mis,
                 "Glossy lobes see area lights by lobe sampling only (no MIS with light sampling): for checking MIS");
   cmd->add_option("--shutter", args->shutter, "Shutter interval OPEN,CLOSE in seconds (motion blur)")->delimiter(',');

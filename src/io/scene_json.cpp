@@ -154,7 +154,8 @@ struct Parser {
       }
       mat.roughness = float(m.get_number("roughness", 0.0));
       if (!(mat.roughness >= 0.0f && mat.roughness <= 1.0f)) m.fail("roughness", "must be in [0, 1]");
-      m.check_unused({"type", "ior", "roughness", "absorption", "ambient"});
+      mat.priority = int(m.get_int("priority", 0, -1000, 1000));
+      m.check_unused({"type", "ior", "roughness", "absorption", "priority", "ambient"});
     } else {
       m.fail("type", fmt::format("unknown material type \"{}\" (expected diffuse, mirror or dielectric)", type));
     }

@@ -17,6 +17,8 @@ namespace lancer {
 namespace {
 
 struct ThreadState {
+  ThreadState(const Scene& scene, const IntegratorOptions& options) : integrator(scene, options) {}
+  WhittedIntegrator integrator;  // one per thread: it keeps per-call scratch state
   RayCounts counts;
   std::vector<PendingRay> stack;
 };
@@ -46,9 +48,8 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   const int tiles_y = (rs.height + tile - 1) / tile;
   const int tile_count = tiles_x * tiles_y;
 
-  const WhittedIntegrator integrator(scene, options.integrator);
   const CameraRays& camera = scene.camera_rays();
-  tbb::enumerable_thread_specific<ThreadState> states;
+  tbb::enumerable_thread_specific<ThreadState> states([&] { return ThreadState(scene, options.integrator); });
   std::atomic<int> tiles_done{0};
   std::mutex progress_mutex;
   const auto start = Clock::now();
@@ -77,7 +78,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
           // lens and time samples only for scenes that use them
           const Vec2 lens = camera.has_aperture() ? sampler.get_2d_at(Sampler::lens_dimension) : Vec2(0.5f);
           const float time = moving ? sampler.get_1d_at(Sampler::time_dimension) : 0.0f;
-          Rgb l = integrator.li(camera.generate(px, py, lens, time), sampler, state.counts, state.stack);
+          Rgb l = state.integrator.li(camera.generate(px, py, lens, time), sampler, state.counts, state.stack);
           if (!is_finite(l)) {
             if (inside) ++state.counts.nonfinite_samples;
             l = Rgb(0.0f);

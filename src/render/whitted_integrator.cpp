@@ -30,6 +30,46 @@ bool is_interface(const Material& m) {
 
 float power_heuristic(float a, float b) { return a * a / (a * a + b * b); }
 
+/// Shadow rays leave from the terminator-corrected point (its error bound still applies: the
+/// lift only ever moves the point away from the surface, along the normals).
+SurfaceInteraction shadow_origin(const SurfaceInteraction& si) {
+  SurfaceInteraction s = si;
+  s.p = si.p_shadow;
+  return s;
+}
+
+/// Which media a ray crossing material `id`'s surface goes from and to. A crossing that does not
+/// change the highest-priority medium is false: the ray passes on unbent (nested dielectrics).
+struct Crossing {
+  float eta_i = 1.0f, eta_t = 1.0f;
+  MediumStack after;
+  bool real = true;
+};
+
+Crossing cross(const Scene& scene, const MediumStack& before, uint32_t id, bool entering, bool thin) {
+  Crossing c;
+  c.after = before;
+  const Material& m = scene.materials[id];
+  if (thin) {
+    c.eta_t = m.ior;  // a thin wall reflects like a single interface seen from outside
+    return c;
+  }
+  if (entering) {
+    c.after.push(id, m.priority);
+  } else if (before.contains(id)) {
+    c.after.remove(id);
+  } else {
+    // leaving a medium the ray did not know it was in: take it as the medium on this side
+    c.eta_i = m.ior;
+    c.eta_t = ior_of(scene, before.top());
+    return c;
+  }
+  c.real = before.top() != c.after.top();
+  c.eta_i = ior_of(scene, before.top());
+  c.eta_t = ior_of(scene, c.after.top());
+  return c;
+}
+
 /// A shading frame around ns, or around ng when wo is below ns (bumped normals).
 ggx::Frame lobe_frame(const Vec3& n_side, const Vec3& g_side, const Vec3& wo) {
   return ggx::Frame(glm::dot(n_side, wo) > 1e-4f ? n_side : g_side);
@@ -46,7 +86,10 @@ int WhittedIntegrator::lobe_samples(const PendingRay& pr) const {
 
 void WhittedIntegrator::push(std::vector<PendingRay>& stack, const PendingRay& parent, RayType type,
                              const Ray& ray, const Rgb& weight, const MediumStack& media, int depth_step) const {
-  if (max_component(weight) < m_options.min_weight) return;
+  if (max_component(weight) < m_options.min_weight) {
+    m_truncated += double(luminance(weight));
+    return;
+  }
   PendingRay p{ray, weight, parent.depth + depth_step, type, media};
   p.glossy_split = parent.glossy_split;
   if (depth_step == 0) {  // the same ray going on: it keeps its MIS data
@@ -58,7 +101,10 @@ void WhittedIntegrator::push(std::vector<PendingRay>& stack, const PendingRay& p
 
 void WhittedIntegrator::push_lobe(std::vector<PendingRay>& stack, const PendingRay& parent, RayType type, const Ray& ray,
                                   const Rgb& weight, const MediumStack& media, float mis_density, const Vec3& origin) const {
-  if (max_component(weight) < m_options.min_weight) return;
+  if (max_component(weight) < m_options.min_weight) {
+    m_truncated += double(luminance(weight));
+    return;
+  }
   PendingRay p{ray, weight, parent.depth + 1, type, media};
   p.mis_density = mis_density;
   p.mis_origin = origin;
@@ -68,8 +114,9 @@ void WhittedIntegrator::push_lobe(std::vector<PendingRay>& stack, const PendingR
 
 Rgb WhittedIntegrator::li(const Ray& camera_ray, Sampler& sampler, RayCounts& counts, std::vector<PendingRay>& stack) const {
   Rgb radiance(0.0f);
+  m_truncated = 0.0;
   stack.clear();
-  stack.push_back({camera_ray, Rgb(1.0f), 0, RayType::Camera, {}});
+  stack.push_back({camera_ray, Rgb(1.0f), 0, RayType::Camera, m_scene.camera_media()});
   while (!stack.empty()) {
     PendingRay pr = stack.back();
     stack.pop_back();
@@ -98,6 +145,7 @@ Rgb WhittedIntegrator::li(const Ray& camera_ray, Sampler& sampler, RayCounts& co
     const Vec3 wo = -glm::normalize(pr.ray.d);
     shade(pr, si, m, wo, sampler, radiance, counts, stack);
   }
+  counts.truncated_weight += m_truncated;
   return radiance;
 }
 
@@ -152,7 +200,10 @@ void WhittedIntegrator::shade(const PendingRay& pr, SurfaceInteraction& si, cons
         });
       }
     }
-    if (!can_bounce) return;
+    if (!can_bounce) {
+      m_truncated += double(luminance(pr.weight * (w.specular + w.extra_reflection + w.transmission) * 0.5f));
+      return;
+    }
     if (roughness < smooth_roughness) scatter_interface(pr, si, wo, w, stack);
     else scatter_rough_interface(pr, si, wo, w, std::max(roughness * roughness, 1e-4f), sampler, stack);
     return;
@@ -163,7 +214,9 @@ void WhittedIntegrator::shade(const PendingRay& pr, SurfaceInteraction& si, cons
     if (m.back_face == BackFace::Black) return;
     si.ng = -si.ng;
     si.ns = -si.ns;
+    si.p_shadow = si.p;  // the terminator lift is towards the front side only
   }
+  if (!m_options.terminator_fix) si.p_shadow = si.p;
   switch (m.kind) {
     case MaterialKind::Diffuse: {
       Rgb albedo = m.albedo;
@@ -182,7 +235,10 @@ void WhittedIntegrator::shade(const PendingRay& pr, SurfaceInteraction& si, cons
     }
     case MaterialKind::Mirror: {
       if (m.roughness < smooth_roughness) {
-        if (!can_bounce) break;
+        if (!can_bounce) {
+          m_truncated += double(luminance(pr.weight * fresnel_schlick(m.reflectance, glm::dot(si.ns, wo))));
+          break;
+        }
         const Vec3 wr = keep_on_side(reflect(wo, si.ns), reflect(wo, si.ng), si.ng, true);
         const Rgb f = fresnel_schlick(m.reflectance, glm::dot(si.ns, wo));
         push(stack, pr, RayType::Reflection, spawn_ray(si, wr, m_options.offset), pr.weight * f, pr.media);
@@ -277,7 +333,7 @@ Rgb WhittedIntegrator::emitter_light(const SurfaceInteraction& si, const Emitter
   light_point.ng = ls.n;
   const Vec3 target = offset_ray_origin(light_point, si.p - ls.p, m_options.offset);
   ++counts.shadow;
-  if (m_scene.occluded(spawn_ray_to(si, target, m_options.offset))) return Rgb(0.0f);
+  if (m_scene.occluded(spawn_ray_to(shadow_origin(si), target, m_options.offset))) return Rgb(0.0f);
   return f * ls.radiance / pdf_light;
 }
 
@@ -321,8 +377,9 @@ Rgb WhittedIntegrator::direct_light(const SurfaceInteraction& si, float lobe_cou
     const DirectTerms t = terms(ls.wi);
     const Rgb f = t.plain + t.glossy;  // lobe sampling never finds a delta light
     if (max_component(f) <= 0.0f) continue;
-    const Ray shadow = ls.at_infinity ? spawn_ray(si, ls.wi, m_options.offset)
-                                      : spawn_ray_to(si, ls.target, m_options.offset);
+    const SurfaceInteraction from = shadow_origin(si);
+    const Ray shadow = ls.at_infinity ? spawn_ray(from, ls.wi, m_options.offset)
+                                      : spawn_ray_to(from, ls.target, m_options.offset);
     ++counts.shadow;
     if (m_scene.occluded(shadow)) continue;
     sum += f * ls.irradiance;
@@ -335,21 +392,13 @@ void WhittedIntegrator::scatter_interface(const PendingRay& in, const SurfaceInt
   const bool entering = glm::dot(si.ng, wo) > 0.0f;
   const Vec3 ng = entering ? si.ng : -si.ng;  // on the side of wo
   const Vec3 ns = entering ? si.ns : -si.ns;
-  const float ior = m_scene.materials[si.material].ior;
-  MediumStack inside = in.media;
-  float eta_i, eta_t;
-  if (w.thin) {
-    eta_i = 1.0f;  // a thin wall reflects like a single interface seen from outside
-    eta_t = ior;
-  } else if (entering) {
-    eta_i = ior_of(m_scene, in.media.top());
-    eta_t = ior;
-    inside.push(si.material);
-  } else {
-    eta_i = ior;
-    inside.remove(si.material);
-    eta_t = ior_of(m_scene, inside.top());
+  const Crossing x = cross(m_scene, in.media, si.material, entering, w.thin);
+  if (!x.real) {
+    push(stack, in, in.type, spawn_ray(si, -wo, m_options.offset), in.weight, x.after, 0);
+    return;
   }
+  const MediumStack& inside = x.after;
+  const float eta_i = x.eta_i, eta_t = x.eta_t;
   // with an interpolated normal the incident direction may be below ns: use ng then
   const Vec3 n = glm::dot(ns, wo) > 0.0f ? ns : ng;
   const float cos_i = glm::dot(n, wo);
@@ -382,17 +431,13 @@ void WhittedIntegrator::scatter_rough_interface(const PendingRay& in, const Surf
   const bool entering = glm::dot(si.ng, wo) > 0.0f;
   const Vec3 ng = entering ? si.ng : -si.ng;
   const Vec3 ns = entering ? si.ns : -si.ns;
-  const float ior = m_scene.materials[si.material].ior;
-  MediumStack inside = in.media;
-  float eta_i = 1.0f, eta_t = ior;
-  if (!w.thin && entering) {
-    eta_i = ior_of(m_scene, in.media.top());
-    inside.push(si.material);
-  } else if (!w.thin) {
-    eta_i = ior;
-    inside.remove(si.material);
-    eta_t = ior_of(m_scene, inside.top());
+  const Crossing x = cross(m_scene, in.media, si.material, entering, w.thin);
+  if (!x.real) {
+    push(stack, in, in.type, spawn_ray(si, -wo, m_options.offset), in.weight, x.after, 0);
+    return;
   }
+  const MediumStack& inside = x.after;
+  const float eta_i = x.eta_i, eta_t = x.eta_t;
   const ggx::Frame frame = lobe_frame(ns, ng, wo);
   const Vec3 wo_l = frame.to_local(wo);
   if (wo_l.z <= 0.0f) return;

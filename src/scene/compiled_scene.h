@@ -56,6 +56,7 @@ struct Scene::Compiled {
   std::vector<RenderLight> lights;
   CameraRays camera;
   bool motion = false;
+  MediumStack camera_media;
   EmbreeAccel accel;
 
   explicit Compiled(const AccelOptions& options) : accel(options) {}

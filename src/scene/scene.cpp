@@ -327,7 +327,31 @@ void Scene::commit(const AccelOptions& options) {
   }
   c->camera = CameraRays(camera, render.width, render.height, render.shutter_open, render.shutter_close, c->origin);
   m_compiled = std::move(c);
+  find_camera_media();
 }
+
+void Scene::find_camera_media() {
+  // walk a ray from the camera: a dielectric first met from its back side encloses the camera
+  Ray ray;
+  ray.d = m_compiled->camera.forward();
+  std::vector<uint32_t> seen;
+  for (int i = 0; i < 256; ++i) {
+    SurfaceInteraction si;
+    if (!intersect(ray, si)) break;
+    const Material& m = materials[si.material];
+    const bool dielectric = m.kind == MaterialKind::Dielectric || (m.kind == MaterialKind::Pbr && m.transmission > 0.0f && !m.thin_walled);
+    if (dielectric && std::find(seen.begin(), seen.end(), si.material) == seen.end()) {
+      seen.push_back(si.material);
+      if (glm::dot(ray.d, si.ng) > 0.0f) m_compiled->camera_media.push(si.material, m.priority);
+    }
+    const float d = glm::dot(glm::abs(si.ng), si.p_error);
+    Vec3 o = si.p + (glm::dot(ray.d, si.ng) > 0.0f ? d : -d) * si.ng;
+    o += ray.d * (1e-6f * (glm::length(o) + 1e-30f));
+    ray.o = o;
+  }
+}
+
+const MediumStack& Scene::camera_media() const { return m_compiled->camera_media; }
 
 void Scene::build_emitters(Compiled& c, const DMat4& render_from_world) const {
   c.emitter_of_object.assign(shapes.size(), -1);

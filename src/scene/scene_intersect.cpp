@@ -33,10 +33,22 @@ void triangle_point(const CompiledMesh& mesh, uint32_t prim, float u, float v, f
   const Vec3 ng = glm::cross(p1 - p0, p2 - p0);
   si.ng = normalize_or(ng, Vec3(0.0f, 0.0f, 1.0f));
   si.ns = si.ng;
+  si.p_shadow = si.p;
   if (!mesh.normals.empty()) {
     const Vec3 n = b0 * mesh.normals[i0] + u * mesh.normals[i1] + v * mesh.normals[i2];
     si.ns = normalize_or(n, si.ng);
     if (glm::dot(si.ns, si.ng) < 0.0f) si.ns = -si.ns;  // bad input normals: keep ns on ng's side
+    // Hanika, "Hacking the Shadow Terminator" (Ray Tracing Gems II, 2021): lift p onto the
+    // tangent planes of the vertex normals it lies below, blended by the barycentrics
+    Vec3 lift(0.0f);
+    const float b[3] = {b0, u, v};
+    const Vec3* pv[3] = {&p0, &p1, &p2};
+    const uint32_t iv[3] = {i0, i1, i2};
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 nk = normalize_or(mesh.normals[iv[k]], si.ng);
+      lift -= b[k] * std::min(0.0f, glm::dot(si.p - *pv[k], nk)) * nk;
+    }
+    si.p_shadow = si.p + lift;
   }
   if (!mesh.uvs.empty()) si.uv = b0 * mesh.uvs[i0] + u * mesh.uvs[i1] + v * mesh.uvs[i2];
   if (!mesh.tangents.empty()) {
@@ -55,6 +67,7 @@ void sphere_point(const AccelSphere& s, const Vec3& p_approx, SurfaceInteraction
   si.ns = n;
   const float phi = std::atan2(n.z, n.x);
   si.uv = Vec2(0.5f + phi * (0.5f * inv_pi), std::acos(glm::clamp(n.y, -1.0f, 1.0f)) * inv_pi);
+  si.p_shadow = si.p;
 }
 
 /// Point on a disk, projected onto its plane.
@@ -65,6 +78,7 @@ void disk_point(const AccelDisk& d, const Vec3& p_approx, SurfaceInteraction& si
   si.p_error = gamma_bound(6) * (glm::abs(d.center) + glm::abs(in_plane) + Vec3(d.radius * 1e-7f));
   si.ng = d.normal;
   si.ns = d.normal;
+  si.p_shadow = si.p;
   Vec3 t, b;
   orthonormal_basis(d.normal, t, b);
   const float phi = std::atan2(glm::dot(in_plane, b), glm::dot(in_plane, t));
@@ -79,6 +93,7 @@ void to_render_space(const CompiledObject& o, SurfaceInteraction& si) {
   si.p_error = (gamma_bound(3) + 1.0f) * (abs_m * si.p_error) +
                gamma_bound(3) * (abs_m * glm::abs(si.p) + glm::abs(Vec3(m[3])));
   si.p = p;
+  si.p_shadow = Vec3(m * Vec4(si.p_shadow, 1.0f));
   si.ng = normalize_or(o.normal_from_object * si.ng, si.ng);
   si.ns = normalize_or(o.normal_from_object * si.ns, si.ng);
   if (si.tangent.w != 0.0f) si.tangent = Vec4(Mat3(m) * Vec3(si.tangent), si.tangent.w);

@@ -11,6 +11,7 @@ struct RayCounts {
   uint64_t reflection = 0;
   uint64_t refraction = 0;
   uint64_t nonfinite_samples = 0;  // samples whose radiance was NaN/Inf (dropped, reported)
+  double truncated_weight = 0.0;   // path weight (luminance) of specular rays cut by max_depth or min_weight
 
   uint64_t total() const { return camera + shadow + reflection + refraction; }
 
@@ -20,6 +21,7 @@ struct RayCounts {
     reflection += o.reflection;
     refraction += o.refraction;
     nonfinite_samples += o.nonfinite_samples;
+    truncated_weight += o.truncated_weight;
     return *this;
   }
 };

@@ -5,7 +5,7 @@
 
 #include "lancer/core/color.h"
 #include "lancer/core/ray.h"
-#include "lancer/render/medium_stack.h"
+#include "lancer/scene/medium_stack.h"
 #include "lancer/render/ray_counts.h"
 #include "lancer/render/ray_offset.h"
 #include "lancer/render/sampler.h"
@@ -29,6 +29,7 @@ struct IntegratorOptions {
   int max_separate_emitters = 8;  // with more area lights, light_samples in total, lights chosen by power
   int glossy_samples = 4;     // lobe rays at the first glossy hit of a path (1 at later ones)
   bool glossy_mis = true;     // false: glossy lobes see area lights through lobe sampling only
+  bool terminator_fix = true; // shadow rays from smooth-normal meshes leave from Hanika's lifted point
 };
 
 enum class RayType : uint8_t { Camera, Reflection, Refraction };
@@ -94,6 +95,8 @@ class WhittedIntegrator {
 
   const Scene& m_scene;
   IntegratorOptions m_options;
+  // weight of rays cut in the current li() call; one integrator per thread (see renderer)
+  mutable double m_truncated = 0.0;
 };
 
 }  // namespace lancer

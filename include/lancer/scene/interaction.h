@@ -10,6 +10,8 @@ namespace lancer {
 struct SurfaceInteraction {
   Vec3 p{0.0f};        // hit point, render space
   Vec3 p_error{0.0f};  // per-axis bound on |p - exact hit point|
+  Vec3 p_shadow{0.0f}; // shadow-ray origin moved towards the smooth surface the shading normals
+                       // describe (Hanika 2021); equals p on flat-shaded and analytic shapes
   Vec3 ng{0.0f};       // unit geometric normal, front side by winding (outward for spheres)
   Vec3 ns{0.0f};       // unit shading normal, on the same side as ng
   Vec2 uv{0.0f};

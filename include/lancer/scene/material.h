@@ -38,6 +38,7 @@ struct Material {
   // dielectric, Pbr transmission
   float ior = 1.5f;          // relative to vacuum
   Rgb sigma_a{0.0f};         // absorption coefficient inside, per scene unit
+  int priority = 0;          // nested media: where volumes overlap, the higher priority one is inside
   // Pbr
   float metallic = 1.0f;
   float roughness = 0.0f;                 // mirror, dielectric, Pbr: perceptual; GGX alpha = roughness^2

@@ -8,6 +8,7 @@
 #include "lancer/scene/interaction.h"
 #include "lancer/scene/light.h"
 #include "lancer/scene/material.h"
+#include "lancer/scene/medium_stack.h"
 #include "lancer/scene/mesh.h"
 #include "lancer/scene/render_settings.h"
 #include "lancer/scene/shape.h"
@@ -76,12 +77,15 @@ class Scene {
   const CameraRays& camera_rays() const;
   /// Whether rays need a time: something moves during a shutter interval of non-zero length.
   bool has_motion() const;
+  /// The dielectric volumes the camera is inside (camera rays start in them).
+  const MediumStack& camera_media() const;
   bool intersect(const Ray& ray, SurfaceInteraction& si) const;
   bool occluded(const Ray& ray) const;
 
  private:
   struct Compiled;
   void build_emitters(Compiled& c, const DMat4& render_from_world) const;
+  void find_camera_media();
   std::unique_ptr<Compiled> m_compiled;
 };
 
