@@ -42,6 +42,15 @@ CameraRays::CameraRays(const Camera& camera, int width, int height, double open,
   }
 }
 
+void CameraRays::set_far(const DVec3& eye, double advance) {
+  m_far = true;
+  m_eye = eye;
+  m_advance = advance;
+  m_dforward = glm::normalize(DVec3(m_forward));
+  m_dright = glm::normalize(DVec3(m_right));
+  m_dup = glm::normalize(glm::cross(m_dright, m_dforward));
+}
+
 Vec2 sample_aperture(const Vec2& u, int blades) {
   if (blades >= 3) {
     // a triangle of the polygon by u.x, then a uniform point in it
@@ -70,6 +79,28 @@ Vec2 sample_aperture(const Vec2& u, int blades) {
 Ray CameraRays::generate(float x, float y, const Vec2& lens, float time) const {
   const float sx = (2.0f * x * m_inv_width - 1.0f) * m_half_x;
   const float sy = (1.0f - 2.0f * y * m_inv_height) * m_half_y;
+  if (m_far) {
+    // double precision all the way to a point near the scene
+    const double sx = (2.0 * x * m_inv_width - 1.0) * m_half_x, sy = (1.0 - 2.0 * y * m_inv_height) * m_half_y;
+    DVec3 o = m_eye, d = m_dforward;
+    if (m_projection == Projection::Perspective) {
+      d = glm::normalize(m_dforward + sx * m_dright + sy * m_dup);
+      if (m_aperture > 0.0f) {
+        const DVec3 focus = m_eye + d * (double(m_focus) / glm::dot(d, m_dforward));
+        const Vec2 l = m_aperture * sample_aperture(lens, m_blades);
+        o = m_eye + double(l.x) * m_dright + double(l.y) * m_dup;
+        d = glm::normalize(focus - o);
+      }
+    } else {
+      o = m_eye + sx * m_dright + sy * m_dup;
+    }
+    const double start = std::max(m_advance, double(m_near));
+    Ray ray;
+    ray.o = Vec3(o + start * d);
+    ray.d = Vec3(d);
+    ray.time = time;
+    return ray;
+  }
   Vec3 forward = m_forward, right = m_right, up = m_up, eye(0.0f);
   if (!m_key_times.empty()) {
     // the pose at this time: positions linearly, orientations by slerp

@@ -198,6 +198,18 @@ Mat4 motion_transform(const std::vector<InstanceStep>& steps, float t) {
 void Scene::commit(const AccelOptions& options) {
   auto c = std::make_unique<Compiled>(options);
   c->origin = camera.motion.empty() ? camera.position : camera.motion.front().position;
+  // a camera far from a small scene (1e4 times its size): render space is centred on the scene,
+  // so the geometry keeps its float precision, and camera rays start near it
+  const Bounds3 bounds = summary().bounds;
+  bool far_camera = false;
+  if (!bounds.empty() && camera.motion.empty()) {
+    const DVec3 centre = 0.5 * (bounds.lo + bounds.hi);
+    const double radius = 0.5 * glm::length(bounds.hi - bounds.lo);
+    if (radius > 0.0 && glm::length(camera.position - centre) > 1e4 * radius) {
+      c->origin = centre;
+      far_camera = true;
+    }
+  }
   const DMat4 render_from_world = glm::translate(DMat4(1.0), -c->origin);
   const bool shutter = render.shutter_close > render.shutter_open;
   c->motion = shutter && camera.motion.size() >= 2;
@@ -326,8 +338,12 @@ void Scene::commit(const AccelOptions& options) {
     c->lights.push_back(r);
   }
   c->camera = CameraRays(camera, render.width, render.height, render.shutter_open, render.shutter_close, c->origin);
+  if (far_camera) {
+    const double radius = 0.5 * glm::length(bounds.hi - bounds.lo);
+    c->camera.set_far(camera.position - c->origin, glm::length(camera.position - c->origin) - 2.0 * radius);
+  }
   m_compiled = std::move(c);
-  find_camera_media();
+  if (!far_camera) find_camera_media();  // a far camera is outside everything
 }
 
 void Scene::find_camera_media() {

@@ -53,6 +53,11 @@ class CameraRays {
   /// Whether rays need lens samples (a thin lens with an aperture).
   bool has_aperture() const { return m_aperture > 0.0f; }
 
+  /// For a camera far from a small scene: render space is centred on the scene instead, the
+  /// camera sits at `eye` (render space, double), and camera rays are built in double precision
+  /// and start `advance` along the ray, near the scene, so that float rays keep their precision.
+  void set_far(const DVec3& eye, double advance);
+
   Vec3 forward() const { return m_forward; }
 
  private:
@@ -72,6 +77,10 @@ class CameraRays {
   std::vector<float> m_key_times;
   std::vector<Vec3> m_key_positions;
   std::vector<glm::quat> m_key_orientations;  // columns right, up, -forward
+  // far camera (double precision)
+  bool m_far = false;
+  DVec3 m_eye{0.0}, m_dforward{0.0}, m_dright{0.0}, m_dup{0.0};
+  double m_advance = 0.0;
 };
 
 /// A point in the unit disk (concentric mapping), or in the regular n-gon inscribed in it.
