@@ -31,9 +31,13 @@ target_compile_definitions(lancer_tests PRIVATE
 
 add_test(NAME regression.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${LANCER_REGRESSION_OUT})
 set_tests_properties(regression.clean PROPERTIES FIXTURES_SETUP regression_out LABELS regression)
-file(GLOB LANCER_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.json ${CMAKE_SOURCE_DIR}/scenes/*.gltf ${CMAKE_SOURCE_DIR}/scenes/*.glb)
+file(GLOB LANCER_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.json ${CMAKE_SOURCE_DIR}/scenes/*.gltf
+     ${CMAKE_SOURCE_DIR}/scenes/*.glb ${CMAKE_SOURCE_DIR}/scenes/stability/*.json)
 foreach(scene IN LISTS LANCER_SCENES)
   get_filename_component(name ${scene} NAME_WE)
+  if(scene MATCHES "/stability/")
+    set(name stability-${name})
+  endif()
   add_test(NAME regression.${name}
     COMMAND ${CMAKE_COMMAND} -DLANCER=$<TARGET_FILE:lancer> -DSCENE=${scene}
             -DREFERENCE=${CMAKE_SOURCE_DIR}/tests/references/${name}.exr -DOUT_DIR=${LANCER_REGRESSION_OUT}
@@ -54,5 +58,5 @@ file(GLOB LANCER_STABILITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_executable(lancer_stability_tests ${LANCER_STABILITY_SOURCES})
 target_link_libraries(lancer_stability_tests PRIVATE lancer_core GTest::gtest_main fmt::fmt)
 target_include_directories(lancer_stability_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(lancer_stability_tests PRIVATE LANCER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(lancer_stability_tests PRIVATE LANCER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" LANCER_BINARY_DIR="${CMAKE_BINARY_DIR}")
 gtest_discover_tests(lancer_stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS stability)

@@ -121,7 +121,7 @@ int run_render(const RenderArgs& a) {
              "refraction {} ({:.1f} Mrays/s)\n",
              rs.width, rs.height, rs.spp, load_seconds, result.seconds, mega(c.camera), mega(c.shadow),
              mega(c.reflection), mega(c.refraction), double(c.total()) * 1e-6 / result.seconds);
-  if (c.truncated_weight > 1e-6 * double(c.camera)) {
+  if (c.truncated_weight > 1e-3 * double(c.camera)) {  // more than 0.1 % of the image's weight
     fmt::print(stderr, "note: rays cut by --max-depth {} (or below weight {}) carried {:.3g} % of the camera rays' weight\n",
                rs.max_depth, options.integrator.min_weight, 100.0 * c.truncated_weight / double(c.camera));
   }

@@ -447,6 +447,8 @@ Scene parse_scene_json(const std::string& text, const std::string& file, const s
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw SceneError(fmt::format("{}: JSON syntax error at {}", file, clean_parse_message(e.what())));
+  } catch (const nlohmann::json::exception& e) {
+    throw SceneError(fmt::format("{}: {}", file, clean_parse_message(e.what())));  // e.g. a number out of range
   }
   Parser p{file, base_dir, gltf, {}, {}, {}};
   p.scene.source = file;

@@ -30,12 +30,27 @@ bool is_interface(const Material& m) {
 
 float power_heuristic(float a, float b) { return a * a / (a * a + b * b); }
 
-/// Shadow rays leave from the terminator-corrected point (its error bound still applies: the
-/// lift only ever moves the point away from the surface, along the normals).
-SurfaceInteraction shadow_origin(const SurfaceInteraction& si) {
-  SurfaceInteraction s = si;
-  s.p = si.p_shadow;
-  return s;
+/// Whether shadow rays leave from Hanika's lifted point (smooth-normal meshes, fix enabled).
+bool lifted(const SurfaceInteraction& si) { return si.p_shadow != si.p; }
+
+/// A shadow ray towards a point (or a direction when at_infinity). From a lifted point the ray
+/// leaves on the front side of the facet whatever the light's direction: the lift puts the
+/// origin on the smooth surface the shading normals describe, above the facet and its
+/// neighbours, which is what removes the terminator's steps.
+Ray shadow_ray(const SurfaceInteraction& si, const Vec3& target, bool at_infinity, const OffsetPolicy& policy) {
+  if (!lifted(si)) return at_infinity ? spawn_ray(si, target, policy) : spawn_ray_to(si, target, policy);
+  SurfaceInteraction from = si;
+  from.p = si.p_shadow;
+  Ray r;
+  r.o = offset_ray_origin(from, si.ng, policy);
+  r.time = si.time;
+  if (at_infinity) {
+    r.d = target;
+  } else {
+    r.d = target - r.o;
+    r.tmax = policy.fixed_epsilon > 0.0f ? 1.0f - policy.fixed_epsilon / glm::length(r.d) : 1.0f - gamma_bound(8);
+  }
+  return r;
 }
 
 /// Which media a ray crossing material `id`'s surface goes from and to. A crossing that does not
@@ -316,7 +331,7 @@ Rgb WhittedIntegrator::emitter_light(const SurfaceInteraction& si, const Emitter
   if (!sample_emitter(e, m_scene.textures, si.p, sampler.get_2d_at(dim, j, n), u_pick, m_options.light_sampling, ls)) {
     return Rgb(0.0f);
   }
-  if (glm::dot(si.ns, ls.wi) <= 0.0f || glm::dot(si.ng, ls.wi) <= 0.0f) return Rgb(0.0f);
+  if (glm::dot(si.ns, ls.wi) <= 0.0f || (glm::dot(si.ng, ls.wi) <= 0.0f && !lifted(si))) return Rgb(0.0f);
   const DirectTerms t = terms(ls.wi);
   const float pdf_light = ls.pdf * pick_pdf;
   // the glossy part is shared with lobe sampling when the surface samples its lobe
@@ -333,7 +348,7 @@ Rgb WhittedIntegrator::emitter_light(const SurfaceInteraction& si, const Emitter
   light_point.ng = ls.n;
   const Vec3 target = offset_ray_origin(light_point, si.p - ls.p, m_options.offset);
   ++counts.shadow;
-  if (m_scene.occluded(spawn_ray_to(shadow_origin(si), target, m_options.offset))) return Rgb(0.0f);
+  if (m_scene.occluded(shadow_ray(si, target, false, m_options.offset))) return Rgb(0.0f);
   return f * ls.radiance / pdf_light;
 }
 
@@ -373,13 +388,13 @@ Rgb WhittedIntegrator::direct_light(const SurfaceInteraction& si, float lobe_cou
   }
   for (const RenderLight& light : m_scene.render_lights()) {
     const LightSample ls = sample_light(light, si.p);
-    if (glm::dot(si.ns, ls.wi) <= 0.0f || glm::dot(si.ng, ls.wi) <= 0.0f || max_component(ls.irradiance) <= 0.0f) continue;
+    if (glm::dot(si.ns, ls.wi) <= 0.0f || (glm::dot(si.ng, ls.wi) <= 0.0f && !lifted(si)) || max_component(ls.irradiance) <= 0.0f) {
+      continue;
+    }
     const DirectTerms t = terms(ls.wi);
     const Rgb f = t.plain + t.glossy;  // lobe sampling never finds a delta light
     if (max_component(f) <= 0.0f) continue;
-    const SurfaceInteraction from = shadow_origin(si);
-    const Ray shadow = ls.at_infinity ? spawn_ray(from, ls.wi, m_options.offset)
-                                      : spawn_ray_to(from, ls.target, m_options.offset);
+    const Ray shadow = shadow_ray(si, ls.at_infinity ? ls.wi : ls.target, ls.at_infinity, m_options.offset);
     ++counts.shadow;
     if (m_scene.occluded(shadow)) continue;
     sum += f * ls.irradiance;
