@@ -60,3 +60,7 @@ target_link_libraries(lancer_stability_tests PRIVATE lancer_core GTest::gtest_ma
 target_include_directories(lancer_stability_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lancer_stability_tests PRIVATE LANCER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" LANCER_BINARY_DIR="${CMAKE_BINARY_DIR}")
 gtest_discover_tests(lancer_stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS stability)
+
+# A real single-node Slurm: job array of tiles + dependent merge (label farm; skips without Slurm).
+add_test(NAME farm.slurm_tiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_test.sh $<TARGET_FILE:lancer> ${CMAKE_SOURCE_DIR})
+set_tests_properties(farm.slurm_tiles PROPERTIES LABELS farm SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)

@@ -13,5 +13,6 @@ using Command = std::function<int()>;
 Command add_render_command(CLI::App& app);
 Command add_info_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
+Command add_merge_command(CLI::App& app);
 
 }  // namespace lancer::app

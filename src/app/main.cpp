@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   commands["render"] = lancer::app::add_render_command(app);
   commands["info"] = lancer::app::add_info_command(app);
   commands["compare"] = lancer::app::add_compare_command(app);
+  commands["merge"] = lancer::app::add_merge_command(app);
 
   try {
     app.parse(argc, argv);

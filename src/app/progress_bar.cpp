@@ -9,11 +9,24 @@
 
 namespace lancer::app {
 
-ProgressBar::ProgressBar() : m_enabled(::isatty(STDERR_FILENO) == 1), m_start(std::chrono::steady_clock::now()) {}
+ProgressBar::ProgressBar(Mode mode)
+    : m_mode(mode),
+      m_enabled(mode == Mode::Json || (mode == Mode::Bar && ::isatty(STDERR_FILENO) == 1)),
+      m_start(std::chrono::steady_clock::now()),
+      m_last_json(m_start) {}
 
 void ProgressBar::update(double fraction) {
   if (!m_enabled) return;
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+  const auto now = std::chrono::steady_clock::now();
+  const double elapsed = std::chrono::duration<double>(now - m_start).count();
+  if (m_mode == Mode::Json) {
+    // at most every half second, and the end
+    if (fraction < 1.0 && now - m_last_json < std::chrono::milliseconds(500)) return;
+    m_last_json = now;
+    std::fprintf(stderr, "{\"progress\": %.4f, \"elapsed_s\": %.3f}\n", fraction, elapsed);
+    std::fflush(stderr);
+    return;
+  }
   const int width = 30;
   const int filled = int(fraction * width + 0.5);
   const std::string bar = std::string(size_t(filled), '=') + std::string(size_t(width - filled), ' ');
@@ -24,7 +37,7 @@ void ProgressBar::update(double fraction) {
 }
 
 void ProgressBar::finish() {
-  if (m_enabled && m_drawn) std::fprintf(stderr, "\r%*s\r", 72, "");
+  if (m_mode == Mode::Bar && m_enabled && m_drawn) std::fprintf(stderr, "\r%*s\r", 72, "");
 }
 
 }  // namespace lancer::app

@@ -1,4 +1,5 @@
-// A one-line progress bar on stderr (percent, elapsed, ETA), drawn only when stderr is a TTY.
+// Progress on stderr: a one-line bar (percent, elapsed, ETA) when stderr is a TTY, or JSON lines
+// for schedulers and dashboards.
 #pragma once
 
 #include <chrono>
@@ -7,15 +8,18 @@ namespace lancer::app {
 
 class ProgressBar {
  public:
-  ProgressBar();
+  enum class Mode { Bar, Json, None };
+  explicit ProgressBar(Mode mode = Mode::Bar);
   void update(double fraction);
   void finish();
   bool enabled() const { return m_enabled; }
 
  private:
+  Mode m_mode;
   bool m_enabled;
   bool m_drawn = false;
   std::chrono::steady_clock::time_point m_start;
+  std::chrono::steady_clock::time_point m_last_json;
 };
 
 }  // namespace lancer::app

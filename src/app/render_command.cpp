@@ -13,6 +13,8 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cstdio>
+#include <fstream>
 #include <memory>
 #include <optional>
 
@@ -40,19 +42,80 @@ struct RenderArgs {
   bool variance = false;
   std::string compare_reference;
   CompareArgs compare;
+  // splitting and animation
+  std::vector<int> crop;       // X0,X1,Y0,Y1
+  std::string tile;            // I/N
+  std::optional<int> frame;
+  std::string frames;          // A-B
+  double fps = 24.0;
+  std::optional<double> time;  // seconds
+  std::string progress = "bar";
 };
+
+/// FNV-1a of a file's bytes, so pieces of a split render can be checked to come from one scene.
+std::string file_hash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  uint64_t h = 1469598103934665603ULL;
+  char c;
+  while (in.get(c)) h = (h ^ uint64_t(uint8_t(c))) * 1099511628211ULL;
+  return fmt::format("{:016x}", h);
+}
+
+/// out.%04d.exr -> out.0007.exr
+std::string frame_name(const std::string& pattern, int frame) {
+  if (pattern.find('%') == std::string::npos) return pattern;
+  char buf[4096];
+  std::snprintf(buf, sizeof buf, pattern.c_str(), frame);
+  return buf;
+}
 
 std::string mega(uint64_t n) { return fmt::format("{:.2f}M", double(n) * 1e-6); }
 
+int render_frame(const RenderArgs& a, std::optional<double> frame_time, const std::vector<std::string>& outputs);
+
 int run_render(const RenderArgs& a) {
-  for (const auto& out : a.outputs) check_output_path(out);
+  // one frame, or a range of frames (--frame, --frames, --time); names may carry %04d
+  std::vector<std::pair<std::optional<double>, int>> frames;
+  if (!a.frames.empty()) {
+    int f0 = 0, f1 = -1;
+    if (std::sscanf(a.frames.c_str(), "%d-%d", &f0, &f1) != 2 || f1 < f0) throw UsageError("--frames takes A-B with A <= B");
+    for (int f = f0; f <= f1; ++f) frames.push_back({f / a.fps, f});
+    for (const auto& out : a.outputs)
+      if (out.find('%') == std::string::npos) throw UsageError("--frames needs an output name with a frame pattern (out.%04d.exr)");
+  } else if (a.frame) {
+    frames.push_back({*a.frame / a.fps, *a.frame});
+  } else {
+    frames.push_back({a.time, 0});
+  }
+  int status = 0;
+  for (const auto& [time, frame] : frames) {
+    std::vector<std::string> outputs;
+    for (const auto& out : a.outputs) outputs.push_back(frame_name(out, frame));
+    status = std::max(status, render_frame(a, time, outputs));
+  }
+  return status;
+}
+
+int render_frame(const RenderArgs& a, std::optional<double> frame_time, const std::vector<std::string>& outputs) {
+  for (const auto& out : outputs) check_output_path(out);
   std::optional<Image> reference;
   if (!a.compare_reference.empty()) reference = read_image(a.compare_reference);
 
+  if (!a.shutter.empty() && (a.shutter.size() != 2 || !(a.shutter[1] >= a.shutter[0]))) {
+    throw UsageError("--shutter takes OPEN,CLOSE in seconds with OPEN <= CLOSE");
+  }
+  // a frame time centres the shutter interval (of --shutter's length) on it
+  std::vector<double> shutter = a.shutter;
+  if (frame_time && shutter.size() == 2) {
+    const double length = shutter[1] - shutter[0];
+    shutter = {*frame_time - 0.5 * length, *frame_time + 0.5 * length};
+  }
   GltfOptions gltf = a.gltf;
-  if (a.shutter.size() == 2) {
-    gltf.shutter_open = a.shutter[0];
-    gltf.shutter_close = a.shutter[1];
+  if (shutter.size() == 2) {
+    gltf.shutter_open = shutter[0];
+    gltf.shutter_close = shutter[1];
+  } else if (frame_time) {
+    gltf.shutter_open = gltf.shutter_close = *frame_time;  // glTF animations at the frame's time
   }
   const auto t0 = std::chrono::steady_clock::now();
   Scene scene = a.scene.empty() ? default_scene() : load_scene(a.scene, gltf);
@@ -62,12 +125,15 @@ int run_render(const RenderArgs& a) {
   if (a.height) rs.height = *a.height;
   if (a.max_depth) rs.max_depth = *a.max_depth;
   if (a.seed) rs.seed = *a.seed;
-  if (a.shutter.size() == 2) {
-    if (!(a.shutter[1] >= a.shutter[0])) throw UsageError("--shutter: close must not be before open");
-    rs.shutter_open = a.shutter[0];
-    rs.shutter_close = a.shutter[1];
-  } else if (!a.shutter.empty()) {
-    throw UsageError("--shutter takes OPEN,CLOSE in seconds");
+  if (shutter.size() == 2) {
+    rs.shutter_open = shutter[0];
+    rs.shutter_close = shutter[1];
+  }
+  if (frame_time && a.shutter.empty()) {
+    // the scene's own shutter length, centred on the frame's time
+    const double length = rs.shutter_close - rs.shutter_open;
+    rs.shutter_open = *frame_time - 0.5 * length;
+    rs.shutter_close = *frame_time + 0.5 * length;
   }
   if (a.aperture) scene.camera.aperture_radius = *a.aperture;
   if (a.focus_distance) scene.camera.focus_distance = *a.focus_distance;
@@ -93,7 +159,22 @@ int run_render(const RenderArgs& a) {
   options.tile_size = a.tile_size;
   options.track_variance = a.variance || (a.compare.noise_aware && reference);
   options.integrator.offset.fixed_epsilon = a.ray_epsilon;
-  ProgressBar bar;
+  // the region: --crop X0,X1,Y0,Y1 or --tile I/N (the I-th of N horizontal bands)
+  if (!a.crop.empty()) {
+    if (a.crop.size() != 4 || a.crop[0] < 0 || a.crop[1] > rs.width || a.crop[0] >= a.crop[1] || a.crop[2] < 0 ||
+        a.crop[3] > rs.height || a.crop[2] >= a.crop[3]) {
+      throw UsageError(fmt::format("--crop X0,X1,Y0,Y1 must be non-empty pixel bounds inside the {}x{} image", rs.width, rs.height));
+    }
+    options.crop_x0 = a.crop[0], options.crop_x1 = a.crop[1], options.crop_y0 = a.crop[2], options.crop_y1 = a.crop[3];
+  } else if (!a.tile.empty()) {
+    int i = -1, n = 0;
+    if (std::sscanf(a.tile.c_str(), "%d/%d", &i, &n) != 2 || n < 1 || i < 0 || i >= n || n > rs.height) {
+      throw UsageError(fmt::format("--tile I/N needs 0 <= I < N <= image height ({}), got \"{}\"", rs.height, a.tile));
+    }
+    options.crop_x0 = 0, options.crop_x1 = rs.width;
+    options.crop_y0 = int(int64_t(i) * rs.height / n), options.crop_y1 = int(int64_t(i + 1) * rs.height / n);
+  }
+  ProgressBar bar(a.progress == "json" ? ProgressBar::Mode::Json : a.progress == "none" ? ProgressBar::Mode::None : ProgressBar::Mode::Bar);
   if (bar.enabled()) options.progress = [&bar](double f) { bar.update(f); };
   const RenderOutput result = render_image(scene, options);
   bar.finish();
@@ -111,11 +192,24 @@ int run_render(const RenderArgs& a) {
       {"lancer:light_sampling", std::string(light_sampling_name(rs.light_sampling))},
       {"lancer:ray_epsilon", a.ray_epsilon},
       {"lancer:render_time", float(result.seconds)},
+      {"lancer:width", rs.width},
+      {"lancer:height", rs.height},
+      {"lancer:scene_hash", a.scene.empty() ? std::string("built-in") : file_hash(a.scene)},
+      {"lancer:shutter", fmt::format("{},{}", rs.shutter_open, rs.shutter_close)},
+      {"lancer:crop", fmt::format("{},{},{},{}", result.x0, result.x0 + result.film.width(), result.y0, result.y0 + result.film.height())},
   };
   Image image = result.film.to_image();
-  for (const auto& out : a.outputs) write_image(out, image, metadata, a.exposure);
+  image.x = result.x0;
+  image.y = result.y0;
+  image.full_width = rs.width;
+  image.full_height = rs.height;
+  for (const auto& out : outputs) write_image(out, image, metadata, a.exposure);
 
   const RayCounts& c = result.counts;
+  if (a.progress == "json") {
+    fmt::print(stderr, "{{\"progress\": 1.0, \"elapsed_s\": {:.3f}, \"rays\": {}, \"camera_rays\": {}, \"shadow_rays\": {}}}\n",
+               result.seconds, c.total(), c.camera, c.shadow);
+  }
   // with --json the figures own stdout; the summary goes to stderr
   fmt::print(a.compare.json ? stderr : stdout, "{}x{}, {} spp, load+build {:.2f} s, render {:.2f} s, rays: camera {}, shadow {}, reflection {}, "
              "refraction {} ({:.1f} Mrays/s)\n",
@@ -130,7 +224,7 @@ int run_render(const RenderArgs& a) {
   }
   if (reference) {
     image.metadata["lancer:spp"] = std::to_string(rs.spp);
-    const std::string name = a.outputs.empty() ? "render" : a.outputs.front();
+    const std::string name = outputs.empty() ? "render" : outputs.front();
     return run_comparison(image, name, *reference, a.compare_reference, a.compare);
   }
   return 0;
@@ -169,6 +263,15 @@ Command add_render_command(CLI::App& app) {
   cmd->add_flag("--robust", args->robust, "Embree's robust (watertight) traversal, at a cost; see docs/stability.md");
   cmd->add_flag("--no-glossy-mis", args->no_glossy_mis,
                 "Glossy lobes see area lights by lobe sampling only (no MIS with light sampling): for checking MIS");
+  cmd->add_option("--crop", args->crop, "Render only pixels X0,X1,Y0,Y1 (end exclusive); EXR data window = the crop")
+      ->delimiter(',');
+  cmd->add_option("--tile", args->tile, "Render only the I-th of N horizontal bands, I/N (0-based: a job-array index)");
+  cmd->add_option("--frame", args->frame, "Render frame F at time F / fps (scene motion, glTF animations)");
+  cmd->add_option("--frames", args->frames, "Render frames A-B in one process (output names need %04d)");
+  cmd->add_option("--fps", args->fps, "Frames per second for --frame/--frames (default 24)")->check(CLI::PositiveNumber);
+  cmd->add_option("--time", args->time, "Render the scene at this time in seconds");
+  cmd->add_option("--progress", args->progress, "Progress report: bar (on a terminal), json (lines on stderr) or none")
+      ->check(CLI::IsMember({"bar", "json", "none"}));
   cmd->add_option("--shutter", args->shutter, "Shutter interval OPEN,CLOSE in seconds (motion blur)")->delimiter(',');
   cmd->add_option("--aperture", args->aperture, "Thin-lens aperture radius in scene units (0 = pinhole)")
       ->check(CLI::NonNegativeNumber);

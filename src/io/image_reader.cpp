@@ -15,6 +15,10 @@ Image read_image(const std::string& path) {
   Image img;
   img.width = spec.width;
   img.height = spec.height;
+  img.x = spec.x;
+  img.y = spec.y;
+  img.full_width = spec.full_width;
+  img.full_height = spec.full_height;
   img.channels = spec.channelnames;
   img.pixels.resize(size_t(img.width) * img.height * spec.nchannels);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data())) {

@@ -68,6 +68,15 @@ void write_image(const std::string& path, const Image& image, const ImageMetadat
 
   OIIO::ImageSpec spec(image.width, image.height, buf.nchannels(), format);
   spec.channelnames = buf.spec().channelnames;
+  if (kind == ImageKind::Exr && (image.full_width > 0 || image.x != 0 || image.y != 0)) {
+    // a crop: data window at (x, y), display window the full image
+    spec.x = image.x;
+    spec.y = image.y;
+    spec.full_x = 0;
+    spec.full_y = 0;
+    spec.full_width = image.full_width > 0 ? image.full_width : image.width;
+    spec.full_height = image.full_height > 0 ? image.full_height : image.height;
+  }
   if (kind == ImageKind::Exr) spec.attribute("compression", "zip");
   spec.attribute("Software", "lancer");
   for (const auto& [key, value] : metadata) {

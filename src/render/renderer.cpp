@@ -42,10 +42,17 @@ RenderOptions render_options_for(const RenderSettings& rs) {
 RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   const RenderSettings& rs = scene.render;
   RenderOutput out;
-  out.film = Film(rs.width, rs.height, options.track_variance);
+  const bool cropped = options.crop_x1 > options.crop_x0 && options.crop_y1 > options.crop_y0;
+  const int cx0 = cropped ? std::clamp(options.crop_x0, 0, rs.width) : 0, cx1 = cropped ? std::clamp(options.crop_x1, 0, rs.width) : rs.width;
+  const int cy0 = cropped ? std::clamp(options.crop_y0, 0, rs.height) : 0, cy1 = cropped ? std::clamp(options.crop_y1, 0, rs.height) : rs.height;
+  out.x0 = cx0;
+  out.y0 = cy0;
+  out.film = Film(cx1 - cx0, cy1 - cy0, options.track_variance);
   const int tile = std::max(1, options.tile_size);
-  const int tiles_x = (rs.width + tile - 1) / tile;
-  const int tiles_y = (rs.height + tile - 1) / tile;
+  // tiles are laid on the full image's grid, so a crop renders each pixel as the full frame does
+  const int tx_first = cx0 / tile, ty_first = cy0 / tile;
+  const int tiles_x = (cx1 + tile - 1) / tile - tx_first;
+  const int tiles_y = (cy1 + tile - 1) / tile - ty_first;
   const int tile_count = tiles_x * tiles_y;
 
   const CameraRays& camera = scene.camera_rays();
@@ -64,8 +71,8 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   auto render_tile = [&](int t) {
     ThreadState& state = states.local();
     Sampler sampler(options.sampler, rs.spp, rs.seed);
-    const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
-    const int x1 = std::min(x0 + tile, rs.width), y1 = std::min(y0 + tile, rs.height);
+    const int x0 = std::max(cx0, (tx_first + t % tiles_x) * tile), y0 = std::max(cy0, (ty_first + t / tiles_x) * tile);
+    const int x1 = std::min((tx_first + t % tiles_x + 1) * tile, cx1), y1 = std::min((ty_first + t / tiles_x + 1) * tile, cy1);
     // source pixels in raster order, then samples in index order: each target pixel receives its
     // contributions in the same order whatever the tile size, so images are bit-identical
     for (int sy = std::max(0, y0 - margin); sy < std::min(rs.height, y1 + margin); ++sy) {
@@ -84,10 +91,10 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
             l = Rgb(0.0f);
           }
           if (own_pixel_only) {
-            out.film.add(sx, sy, l);
+            out.film.add(sx - cx0, sy - cy0, l);
             continue;
           }
-          if (inside) out.film.add_to_variance(sx, sy, l);
+          if (inside) out.film.add_to_variance(sx - cx0, sy - cy0, l);
           const int tx0 = std::max(x0, int(std::floor(px - filter.radius - 0.5f)));
           const int tx1 = std::min(x1 - 1, int(std::ceil(px + filter.radius - 0.5f)));
           const int ty0 = std::max(y0, int(std::floor(py - filter.radius - 0.5f)));
@@ -95,7 +102,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
           for (int ty = ty0; ty <= ty1; ++ty) {
             for (int tx = tx0; tx <= tx1; ++tx) {
               const float w = filter.eval(float(tx) + 0.5f - px, float(ty) + 0.5f - py);
-              if (w != 0.0f) out.film.add_weighted(tx, ty, l, w);
+              if (w != 0.0f) out.film.add_weighted(tx - cx0, ty - cy0, l, w);
             }
           }
         }

@@ -20,13 +20,17 @@ struct RenderOptions {
   SamplerKind sampler = SamplerKind::Stratified;
   PixelFilter filter;           // box of radius 0.5 = each sample counts for its own pixel only
   bool track_variance = false;  // the film also estimates each pixel's variance of the mean
+  /// Pixel bounds [x0, x1) x [y0, y1) to render; empty (x1 <= x0) = the whole image. Pixels
+  /// depend only on (pixel, sample, seed), so crops assemble into the full-frame image exactly.
+  int crop_x0 = 0, crop_x1 = 0, crop_y0 = 0, crop_y1 = 0;
   IntegratorOptions integrator;
   /// Called with the fraction done, at most every 100 ms, from one thread at a time.
   std::function<void(double)> progress;
 };
 
 struct RenderOutput {
-  Film film;
+  Film film;         // the crop's pixels (the whole image without a crop)
+  int x0 = 0, y0 = 0;  // where the film sits in the full image
   RayCounts counts;
   double seconds = 0.0;
 };
