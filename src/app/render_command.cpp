@@ -1,6 +1,7 @@
 // `lancer render`: load (or build the default scene), apply overrides, render, write images.
 #include "app/commands.h"
 #include "app/compare_options.h"
+#include "app/interrupt.h"
 #include "app/progress_bar.h"
 #include "lancer/core/error.h"
 #include "lancer/core/version.h"
@@ -14,6 +15,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -50,7 +52,21 @@ struct RenderArgs {
   double fps = 24.0;
   std::optional<double> time;  // seconds
   std::string progress = "bar";
+  double checkpoint = 0.0;     // seconds between checkpoints, 0 = none
+  bool resume = false;
+  double grace = 2.0;          // seconds a stop waits for the current pass
 };
+
+// settings that must match between a partial render and its resumption
+const char* const resume_keys[] = {"lancer:scene", "lancer:scene_hash", "lancer:spp", "lancer:seed", "lancer:max_depth",
+                                   "lancer:sampler", "lancer:filter", "lancer:filter_radius", "lancer:light_samples",
+                                   "lancer:light_sampling", "lancer:width", "lancer:height", "lancer:shutter", "lancer:crop"};
+
+std::string as_text(const MetadataValue& v) {
+  if (const int* i = std::get_if<int>(&v)) return std::to_string(*i);
+  if (const float* f = std::get_if<float>(&v)) return fmt::format("{}", *f);
+  return std::get<std::string>(v);
+}
 
 /// FNV-1a of a file's bytes, so pieces of a split render can be checked to come from one scene.
 std::string file_hash(const std::string& path) {
@@ -174,12 +190,11 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
     options.crop_x0 = 0, options.crop_x1 = rs.width;
     options.crop_y0 = int(int64_t(i) * rs.height / n), options.crop_y1 = int(int64_t(i + 1) * rs.height / n);
   }
-  ProgressBar bar(a.progress == "json" ? ProgressBar::Mode::Json : a.progress == "none" ? ProgressBar::Mode::None : ProgressBar::Mode::Bar);
-  if (bar.enabled()) options.progress = [&bar](double f) { bar.update(f); };
-  const RenderOutput result = render_image(scene, options);
-  bar.finish();
-
-  const ImageMetadata metadata = {
+  const int crop_x0 = options.crop_x1 > options.crop_x0 ? options.crop_x0 : 0;
+  const int crop_x1 = options.crop_x1 > options.crop_x0 ? options.crop_x1 : rs.width;
+  const int crop_y0 = options.crop_y1 > options.crop_y0 ? options.crop_y0 : 0;
+  const int crop_y1 = options.crop_y1 > options.crop_y0 ? options.crop_y1 : rs.height;
+  ImageMetadata metadata = {
       {"lancer:version", std::string(version_string())},
       {"lancer:scene", scene.source},
       {"lancer:spp", rs.spp},
@@ -191,13 +206,86 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
       {"lancer:light_samples", rs.light_samples},
       {"lancer:light_sampling", std::string(light_sampling_name(rs.light_sampling))},
       {"lancer:ray_epsilon", a.ray_epsilon},
-      {"lancer:render_time", float(result.seconds)},
       {"lancer:width", rs.width},
       {"lancer:height", rs.height},
       {"lancer:scene_hash", a.scene.empty() ? std::string("built-in") : file_hash(a.scene)},
       {"lancer:shutter", fmt::format("{},{}", rs.shutter_open, rs.shutter_close)},
-      {"lancer:crop", fmt::format("{},{},{},{}", result.x0, result.x0 + result.film.width(), result.y0, result.y0 + result.film.height())},
+      {"lancer:crop", fmt::format("{},{},{},{}", crop_x0, crop_x1, crop_y0, crop_y1)},
   };
+  std::string exr_output;
+  for (const auto& out : outputs)
+    if (exr_output.empty() && image_kind_for(out) == ImageKind::Exr) exr_output = out;
+  if ((a.checkpoint > 0.0 || a.resume) && exr_output.empty()) throw UsageError("--checkpoint and --resume need an .exr output");
+
+  // --resume: go on from a partial EXR of the same render
+  Film resumed;
+  if (a.resume && std::filesystem::exists(exr_output)) {
+    const Image partial = read_image(exr_output);
+    const auto flag = partial.metadata.find("lancer:partial");
+    if (flag == partial.metadata.end() || flag->second != "1") {
+      fmt::print("{} is complete: nothing to resume\n", exr_output);
+      return 0;
+    }
+    for (const char* key : resume_keys) {
+      const auto it = partial.metadata.find(key);
+      const std::string have = it == partial.metadata.end() ? "(absent)" : it->second;
+      for (const auto& [k, v] : metadata) {
+        if (k == key && as_text(v) != have) {
+          throw UsageError(fmt::format("--resume: {} has {} = {}, this render {}", exr_output, key, have, as_text(v)));
+        }
+      }
+    }
+    if (!Film::from_state(partial, resumed)) throw UsageError(fmt::format("--resume: {} holds no render state", exr_output));
+    options.resume_film = &resumed;
+    options.resume_spp = std::atoi(partial.metadata.at("lancer:spp_done").c_str());
+    fmt::print(stderr, "resuming {} at {} of {} spp\n", exr_output, options.resume_spp, rs.spp);
+  }
+
+  auto partial_image = [&](const Film& film, int spp_done) {
+    Image img = film.to_state_image();
+    img.x = crop_x0, img.y = crop_y0, img.full_width = rs.width, img.full_height = rs.height;
+    ImageMetadata m = metadata;
+    m.push_back({"lancer:partial", 1});
+    m.push_back({"lancer:spp_done", spp_done});
+    return std::make_pair(img, m);
+  };
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  if (a.checkpoint > 0.0) {
+    options.on_pass = [&](const Film& film, int spp_done) {
+      const auto now = std::chrono::steady_clock::now();
+      if (spp_done >= rs.spp || std::chrono::duration<double>(now - last_checkpoint).count() < a.checkpoint) return;
+      last_checkpoint = now;
+      const auto [img, m] = partial_image(film, spp_done);
+      write_image(exr_output, img, m, 0.0f);
+    };
+  }
+
+  install_interrupt_handlers();
+  options.stop = &stop_flag();
+  ProgressBar bar(a.progress == "json" ? ProgressBar::Mode::Json : a.progress == "none" ? ProgressBar::Mode::None : ProgressBar::Mode::Bar);
+  if (bar.enabled()) options.progress = [&bar](double f) { bar.update(f); };
+  RenderOutput result;
+  {
+    GraceWatchdog watchdog(std::chrono::milliseconds(int64_t(a.grace * 1000.0)));
+    result = render_image(scene, options);
+  }
+  bar.finish();
+
+  if (result.spp_done < rs.spp) {
+    // interrupted: keep what the finished passes hold, marked partial, and exit 128 + signal
+    const int sig = received_signal();
+    if (result.spp_done > 0) {
+      const auto [img, m] = partial_image(result.film, result.spp_done);
+      for (const auto& out : outputs) {
+        if (image_kind_for(out) == ImageKind::Exr) write_image(out, img, m, a.exposure);
+        else write_image(out, result.film.to_image(), m, a.exposure);
+      }
+    }
+    fmt::print(stderr, "interrupted: {} of {} spp rendered{}\n", result.spp_done, rs.spp,
+               result.spp_done > 0 ? "; the partial image was written (lancer:partial = 1, --resume goes on)" : "");
+    return 128 + (sig ? sig : 2);
+  }
+  metadata.push_back({"lancer:render_time", float(result.seconds)});
   Image image = result.film.to_image();
   image.x = result.x0;
   image.y = result.y0;
@@ -270,6 +358,11 @@ Command add_render_command(CLI::App& app) {
   cmd->add_option("--frames", args->frames, "Render frames A-B in one process (output names need %04d)");
   cmd->add_option("--fps", args->fps, "Frames per second for --frame/--frames (default 24)")->check(CLI::PositiveNumber);
   cmd->add_option("--time", args->time, "Render the scene at this time in seconds");
+  cmd->add_option("--checkpoint", args->checkpoint, "Write the partial image (atomically) every this many seconds")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--resume", args->resume, "Go on from the partial EXR output of an interrupted or checkpointed render");
+  cmd->add_option("--grace", args->grace, "Seconds a SIGINT/SIGTERM waits for the current pass (default 2)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--progress", args->progress, "Progress report: bar (on a terminal), json (lines on stderr) or none")
       ->check(CLI::IsMember({"bar", "json", "none"}));
   cmd->add_option("--shutter", args->shutter, "Shutter interval OPEN,CLOSE in seconds (motion blur)")->delimiter(',');

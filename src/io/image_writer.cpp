@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -33,7 +34,11 @@ OIIO::ImageBuf image_buffer(const Image& image) {
   return buf;
 }
 
+char g_temp_path[4096] = {0};  // read by signal handlers: plain storage, set before the file exists
+
 }  // namespace
+
+const char* image_write_in_progress() { return g_temp_path; }
 
 ImageKind image_kind_for(const std::string& path) {
   const std::string ext = lower_extension(path);
@@ -88,8 +93,12 @@ void write_image(const std::string& path, const Image& image, const ImageMetadat
   const fs::path target(path);
   const fs::path tmp = target.parent_path() /
                        fmt::format(".{}.tmp-{}{}", target.stem().string(), ::getpid(), target.extension().string());
+  std::snprintf(g_temp_path, sizeof g_temp_path, "%s", tmp.c_str());
   auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw std::runtime_error(fmt::format("{}: no image writer: {}", path, OIIO::geterror()));
+  if (!out) {
+    g_temp_path[0] = 0;
+    throw std::runtime_error(fmt::format("{}: no image writer: {}", path, OIIO::geterror()));
+  }
   bool ok = out->open(tmp.string(), spec);
   if (ok) {
     std::vector<float> pixels(size_t(image.width) * image.height * size_t(buf.nchannels()));
@@ -100,10 +109,12 @@ void write_image(const std::string& path, const Image& image, const ImageMetadat
     const std::string err = out->geterror();
     std::error_code ec;
     fs::remove(tmp, ec);
+    g_temp_path[0] = 0;
     throw std::runtime_error(fmt::format("{}: cannot write image: {}", path, err));
   }
   std::error_code ec;
   fs::rename(tmp, target, ec);
+  g_temp_path[0] = 0;
   if (ec) {
     fs::remove(tmp, ec);
     throw std::runtime_error(fmt::format("{}: cannot move the image into place: {}", path, ec.message()));

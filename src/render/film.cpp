@@ -53,4 +53,77 @@ Image Film::to_image() const {
   return img;
 }
 
+void Film::add_film(const Film& pass) {
+  for (size_t i = 0; i < m_sum.size(); ++i) {
+    m_sum[i] += pass.m_sum[i];
+    m_weight[i] += pass.m_weight[i];
+  }
+  if (!m_sum_sq.empty() && !pass.m_sum_sq.empty()) {
+    for (size_t i = 0; i < m_sum_sq.size(); ++i) {
+      m_sum_sq[i] += pass.m_sum_sq[i];
+      m_sum_plain[i] += pass.m_sum_plain[i];
+      m_count[i] += pass.m_count[i];
+    }
+  }
+}
+
+Image Film::to_state_image() const {
+  Image img = to_image();
+  const size_t n = size_t(m_width) * m_height, base = img.channels.size();
+  std::vector<std::string> extra = {"state.sum.R", "state.sum.G", "state.sum.B", "state.weight"};
+  if (tracks_variance()) {
+    // double sums as hi + lo float pairs keep them exact
+    for (const char* c : {"R", "G", "B"}) {
+      for (const char* part : {"hi", "lo"}) extra.push_back(std::string("state.sumsq.") + c + "." + part);
+      for (const char* part : {"hi", "lo"}) extra.push_back(std::string("state.sumplain.") + c + "." + part);
+    }
+    extra.push_back("state.count");
+  }
+  std::vector<float> pixels;
+  pixels.reserve(n * (base + extra.size()));
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t c = 0; c < base; ++c) pixels.push_back(img.pixels[i * base + c]);
+    pixels.insert(pixels.end(), {m_sum[i].r, m_sum[i].g, m_sum[i].b, m_weight[i]});
+    if (tracks_variance()) {
+      for (int c = 0; c < 3; ++c) {
+        for (double v : {m_sum_sq[i][c], m_sum_plain[i][c]}) {
+          const float hi = float(v);
+          pixels.insert(pixels.end(), {hi, float(v - double(hi))});
+        }
+      }
+      pixels.push_back(float(m_count[i]));
+    }
+  }
+  img.channels.insert(img.channels.end(), extra.begin(), extra.end());
+  img.pixels = std::move(pixels);
+  return img;
+}
+
+bool Film::from_state(const Image& img, Film& film) {
+  auto index = [&](const std::string& name) {
+    for (size_t c = 0; c < img.channels.size(); ++c)
+      if (img.channels[c] == name) return int(c);
+    return -1;
+  };
+  const int s = index("state.sum.R"), sg = index("state.sum.G"), sb = index("state.sum.B"), w = index("state.weight");
+  if (s < 0 || sg < 0 || sb < 0 || w < 0) return false;
+  const bool variance = index("state.count") >= 0;
+  film = Film(img.width, img.height, variance);
+  const size_t nc = img.channels.size();
+  for (size_t i = 0; i < size_t(img.width) * img.height; ++i) {
+    const float* p = &img.pixels[i * nc];
+    film.m_sum[i] = Rgb(p[s], p[sg], p[sb]);
+    film.m_weight[i] = p[w];
+    if (variance) {
+      for (int c = 0; c < 3; ++c) {
+        const std::string ch(1, "RGB"[c]);
+        film.m_sum_sq[i][c] = double(p[index("state.sumsq." + ch + ".hi")]) + double(p[index("state.sumsq." + ch + ".lo")]);
+        film.m_sum_plain[i][c] = double(p[index("state.sumplain." + ch + ".hi")]) + double(p[index("state.sumplain." + ch + ".lo")]);
+      }
+      film.m_count[i] = uint32_t(p[index("state.count")]);
+    }
+  }
+  return true;
+}
+
 }  // namespace lancer

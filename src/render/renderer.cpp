@@ -68,7 +68,10 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   // samples of pixels this far outside a tile still reach its pixels through the filter
   const int margin = own_pixel_only ? 0 : int(std::ceil(filter.radius - 0.5f));
 
+  int s_begin = 0, s_end = 0;  // the current pass's sample range
+  Film pass_film;
   auto render_tile = [&](int t) {
+    if (options.stop && options.stop->load() >= 2) return;  // abandon the pass
     ThreadState& state = states.local();
     Sampler sampler(options.sampler, rs.spp, rs.seed);
     const int x0 = std::max(cx0, (tx_first + t % tiles_x) * tile), y0 = std::max(cy0, (ty_first + t / tiles_x) * tile);
@@ -78,7 +81,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
     for (int sy = std::max(0, y0 - margin); sy < std::min(rs.height, y1 + margin); ++sy) {
       for (int sx = std::max(0, x0 - margin); sx < std::min(rs.width, x1 + margin); ++sx) {
         const bool inside = sx >= x0 && sx < x1 && sy >= y0 && sy < y1;
-        for (int s = 0; s < rs.spp; ++s) {
+        for (int s = s_begin; s < s_end; ++s) {
           sampler.start(sx, sy, s);
           const Vec2 jitter = sampler.get_2d_at(Sampler::pixel_dimension);
           const float px = float(sx) + jitter.x, py = float(sy) + jitter.y;
@@ -91,10 +94,10 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
             l = Rgb(0.0f);
           }
           if (own_pixel_only) {
-            out.film.add(sx - cx0, sy - cy0, l);
+            pass_film.add(sx - cx0, sy - cy0, l);
             continue;
           }
-          if (inside) out.film.add_to_variance(sx - cx0, sy - cy0, l);
+          if (inside) pass_film.add_to_variance(sx - cx0, sy - cy0, l);
           const int tx0 = std::max(x0, int(std::floor(px - filter.radius - 0.5f)));
           const int tx1 = std::min(x1 - 1, int(std::ceil(px + filter.radius - 0.5f)));
           const int ty0 = std::max(y0, int(std::floor(py - filter.radius - 0.5f)));
@@ -102,7 +105,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
           for (int ty = ty0; ty <= ty1; ++ty) {
             for (int tx = tx0; tx <= tx1; ++tx) {
               const float w = filter.eval(float(tx) + 0.5f - px, float(ty) + 0.5f - py);
-              if (w != 0.0f) out.film.add_weighted(tx - cx0, ty - cy0, l, w);
+              if (w != 0.0f) pass_film.add_weighted(tx - cx0, ty - cy0, l, w);
             }
           }
         }
@@ -111,9 +114,10 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
     const int done = ++tiles_done;
     if (options.progress && progress_mutex.try_lock()) {
       const auto now = Clock::now();
-      if (now - last_report > std::chrono::milliseconds(100) || done == tile_count) {
+      const double fraction = (double(s_begin) + double(done) / tile_count * (s_end - s_begin)) / rs.spp;
+      if (now - last_report > std::chrono::milliseconds(100)) {
         last_report = now;
-        options.progress(double(done) / tile_count);
+        options.progress(fraction);
       }
       progress_mutex.unlock();
     }
@@ -121,9 +125,26 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
 
   const int threads = options.threads > 0 ? options.threads : tbb::task_arena::automatic;
   tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::parallel_for(0, tile_count, render_tile);
-  });
+  const int pass = options.pass_spp > 0 ? options.pass_spp : std::max(1, (rs.spp + 7) / 8);
+  int spp_done = 0;
+  if (options.resume_film && options.resume_spp > 0) {
+    out.film = *options.resume_film;
+    spp_done = options.resume_spp;
+  }
+  // passes always start at multiples of `pass` (a resumed film ends on a pass boundary)
+  while (spp_done < rs.spp) {
+    if (options.stop && options.stop->load() >= 1) break;
+    s_begin = spp_done;
+    s_end = std::min(rs.spp, (spp_done / pass + 1) * pass);
+    pass_film = Film(out.film.width(), out.film.height(), options.track_variance);
+    tiles_done = 0;
+    arena.execute([&] { tbb::parallel_for(0, tile_count, render_tile); });
+    if (options.stop && options.stop->load() >= 2) break;  // the unfinished pass is dropped
+    out.film.add_film(pass_film);
+    spp_done = s_end;
+    if (options.on_pass) options.on_pass(out.film, spp_done);
+  }
+  out.spp_done = spp_done;
   out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   for (const ThreadState& s : states) out.counts += s.counts;
   if (options.progress) options.progress(1.0);

@@ -22,6 +22,9 @@ ImageKind image_kind_for(const std::string& path);
 /// writable); throws UsageError naming the problem.
 void check_output_path(const std::string& path);
 
+/// The temporary file being written right now ("" when none): a signal handler may unlink it.
+const char* image_write_in_progress();
+
 /// Writes image to path through a temporary file in the same folder, renamed into place, so a
 /// failure never leaves a partial image under path. EXR: every channel, 32-bit float, ZIP, with
 /// metadata. PNG/JPEG: the first three channels (linear RGB) x 2^exposure_ev, sRGB-encoded

@@ -55,6 +55,15 @@ class Film {
   /// Channels R, G, B (and variance.R, variance.G, variance.B when tracked).
   Image to_image() const;
 
+  /// Adds another film's sums (a finished rendering pass) to this one.
+  void add_film(const Film& pass);
+
+  /// to_image() plus the raw sums (state.* channels), from which from_state restores the film
+  /// exactly: what a checkpoint or interrupted render stores so that --resume can go on.
+  Image to_state_image() const;
+  /// The film stored by to_state_image; false when the image has no state channels.
+  static bool from_state(const Image& image, Film& film);
+
  private:
   int m_width = 0;
   int m_height = 0;
@@ -63,6 +72,7 @@ class Film {
   std::vector<glm::dvec3> m_sum_sq;  // only with track_variance
   std::vector<glm::dvec3> m_sum_plain;
   std::vector<uint32_t> m_count;
+
 };
 
 }  // namespace lancer

@@ -8,6 +8,7 @@
 #include "lancer/render/whitted_integrator.h"
 #include "lancer/scene/render_settings.h"
 
+#include <atomic>
 #include <functional>
 
 namespace lancer {
@@ -26,10 +27,22 @@ struct RenderOptions {
   IntegratorOptions integrator;
   /// Called with the fraction done, at most every 100 ms, from one thread at a time.
   std::function<void(double)> progress;
+
+  // progressive rendering: passes of pass_spp samples per pixel (0 = about spp / 8); the film is
+  // the same as one pass would give, bit for bit, for the same pass_spp
+  int pass_spp = 0;
+  /// 0 = render on; 1 = stop after the current pass; 2 = abandon the current pass now.
+  const std::atomic<int>* stop = nullptr;
+  /// After each finished pass, with the film so far and the samples per pixel it holds.
+  std::function<void(const Film&, int)> on_pass;
+  /// Resume: a film holding the first resume_spp samples per pixel (same crop and settings).
+  const Film* resume_film = nullptr;
+  int resume_spp = 0;
 };
 
 struct RenderOutput {
   Film film;         // the crop's pixels (the whole image without a crop)
+  int spp_done = 0;  // samples per pixel the film holds (less than asked when stopped)
   int x0 = 0, y0 = 0;  // where the film sits in the full image
   RayCounts counts;
   double seconds = 0.0;
