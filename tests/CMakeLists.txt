@@ -12,7 +12,20 @@ target_compile_definitions(lancer_tests PRIVATE
   LANCER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   LANCER_BINARY="$<TARGET_FILE:lancer>")
 add_dependencies(lancer_tests lancer)
-gtest_discover_tests(lancer_tests DISCOVERY_TIMEOUT 60)
+if(LANCER_SANITIZE)
+  # under the sanitizers: the unit and loader tests, and a few small renders (label sanitize)
+  gtest_discover_tests(lancer_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS sanitize)
+  foreach(scene cornell penumbra glossy textured)
+    set(file ${CMAKE_SOURCE_DIR}/scenes/${scene}.json)
+    if(NOT EXISTS ${file})
+      set(file ${CMAKE_SOURCE_DIR}/scenes/${scene}.gltf)
+    endif()
+    add_test(NAME sanitize.render.${scene} COMMAND lancer render ${file} --width 48 --height 48 --spp 2 -o ${CMAKE_BINARY_DIR}/sanitize-${scene}.exr)
+    set_tests_properties(sanitize.render.${scene} PROPERTIES LABELS sanitize)
+  endforeach()
+else()
+  gtest_discover_tests(lancer_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # Image regression: every scene in scenes/ is rendered at the reference settings and compared with
 # tests/references/<scene>.exr (regenerate them with scripts/update-references).

@@ -2,6 +2,7 @@
 #include "app/commands.h"
 #include "app/compare_options.h"
 #include "app/interrupt.h"
+#include "app/limits.h"
 #include "app/progress_bar.h"
 #include "lancer/core/error.h"
 #include "lancer/core/version.h"
@@ -165,6 +166,7 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
   options.integrator.glossy_mis = !a.no_glossy_mis;
   options.integrator.terminator_fix = !a.no_terminator_fix;
 
+  check_render_limits(scene, a.variance || a.compare.noise_aware);
   AccelOptions accel;
   accel.threads = a.threads;
   accel.robust = a.robust;

@@ -8,6 +8,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string_view>
@@ -145,6 +146,11 @@ TriangleMesh parse_obj(const std::string& text, const std::string& file) {
 TriangleMesh read_obj(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(fmt::format("{}: cannot open OBJ file", path));
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > (uint64_t(8) << 30)) {
+    throw SceneError(fmt::format("{}: {:.1f} GiB OBJ file is over the 8 GiB limit", path, double(bytes) / (1 << 30)));
+  }
   std::ostringstream ss;
   ss << in.rdbuf();
   TriangleMesh mesh = parse_obj(ss.str(), path);

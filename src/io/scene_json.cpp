@@ -459,6 +459,12 @@ Scene parse_scene_json(const std::string& text, const std::string& file, const s
 Scene load_scene_json(const std::string& path, const GltfOptions& gltf) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(fmt::format("{}: cannot open scene file", path));
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > (uint64_t(1) << 30)) {
+    throw SceneError(fmt::format("{}: {:.1f} GiB is too large for a scene description (limit 1 GiB; put meshes in OBJ or glTF files)",
+                                 path, double(bytes) / (1 << 30)));
+  }
   std::ostringstream ss;
   ss << in.rdbuf();
   const std::string dir = std::filesystem::path(path).parent_path().string();

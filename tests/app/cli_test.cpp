@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 namespace lancer {
 namespace {
 
@@ -92,6 +94,39 @@ TEST(Cli, VersionHelpAndInfo) {
   EXPECT_EQ(info.exit_code, 0);
   EXPECT_NE(info.output.find("triangles:  10"), std::string::npos) << info.output;
   EXPECT_NE(info.output.find("2 spheres"), std::string::npos) << info.output;
+}
+
+}  // namespace
+}  // namespace lancer
+
+namespace lancer {
+namespace {
+
+TEST(Cli, ResourceLimitsFailEarlyWithAMessage) {
+  const std::string dir = test::temp_dir("limits");
+  // 32768 x 32768 with variance: a film of tens of GiB
+  auto r = test::run_lancer("render --width 32768 --height 32768 --variance -o " + dir + "/huge.exr");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("more than this machine's"), std::string::npos) << r.output;
+  r = test::run_lancer("render --spp 1048576 --light-samples 4096 -o " + dir + "/many.exr");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("2^32 samples per pixel"), std::string::npos) << r.output;
+  EXPECT_EQ(run_lancer("render --max-depth 100001 -o " + dir + "/deep.exr").exit_code, 2);
+  EXPECT_FALSE(test::file_exists(dir + "/huge.exr"));
+}
+
+TEST(Cli, AFailedRenderNeverTruncatesAnExistingOutput) {
+  const std::string dir = test::temp_dir("keep");
+  ASSERT_EQ(run_lancer("render --width 8 --height 8 -o " + dir + "/keep.exr").exit_code, 0);
+  const auto before = std::filesystem::file_size(dir + "/keep.exr");
+  test::write_file(dir + "/bad.json", "{ nope");
+  EXPECT_EQ(run_lancer("render " + dir + "/bad.json -o " + dir + "/keep.exr").exit_code, 2);
+  EXPECT_EQ(std::filesystem::file_size(dir + "/keep.exr"), before);
+  // an output folder that cannot hold files (a file in its place) is a clear error
+  test::write_file(dir + "/notadir", "x");
+  const auto r = run_lancer("render -o " + dir + "/notadir/out.exr");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("does not exist"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -20,6 +20,10 @@ struct GltfOptions {
 /// Loads a glTF file as a whole scene (camera, lights, default light rig when needed).
 Scene load_gltf(const std::string& path, const GltfOptions& options = {});
 
+/// Parses a glTF document (.gltf JSON or .glb binary, told apart by the "glTF" magic) held in
+/// memory; `name` names it in errors; external files resolve against base_dir.
+Scene parse_gltf(const std::string& bytes, const std::string& name, const std::string& base_dir, const GltfOptions& options = {});
+
 /// Adds a glTF file's meshes, materials and lights to `scene` under world_from_file (native
 /// scenes' "gltf" shapes); cameras are ignored.
 void append_gltf(Scene& scene, const std::string& path, const DMat4& world_from_file, const GltfOptions& options = {});

@@ -31,15 +31,23 @@ const std::set<std::string> supported_extensions = {
     "KHR_materials_volume",       "KHR_materials_emissive_strength", "KHR_materials_specular",
 };
 
-tinygltf::Model read_model(const std::string& path, const GltfOptions& options) {
+tinygltf::Model read_model(const std::string& path, const GltfOptions& options, const std::string* bytes = nullptr,
+                           const std::string& base_dir = "") {
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(gltf::keep_encoded_image, nullptr);
   tinygltf::Model model;
   std::string err, warn;
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
-  const bool ok = ext == ".glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                                : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  bool ok;
+  if (bytes) {
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes->data());
+    ok = bytes->size() >= 4 && bytes->compare(0, 4, "glTF") == 0
+             ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(bytes->size()), base_dir)
+             : loader.LoadASCIIFromString(&model, &err, &warn, bytes->data(), unsigned(bytes->size()), base_dir);
+  } else {
+    ok = ext == ".glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, path) : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  }
   if (!ok) {
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     throw SceneError(fmt::format("{}: cannot load glTF: {}", path, err.empty() ? "unknown error" : err));
@@ -277,10 +285,23 @@ void append_gltf(Scene& scene, const std::string& path, const DMat4& world_from_
   read_nodes(c, world_from_file);
 }
 
-Scene load_gltf(const std::string& path, const GltfOptions& options) {
+namespace {
+
+Scene build_scene(const tinygltf::Model& model, const std::string& path, const GltfOptions& options);
+
+}  // namespace
+
+Scene load_gltf(const std::string& path, const GltfOptions& options) { return build_scene(read_model(path, options), path, options); }
+
+Scene parse_gltf(const std::string& bytes, const std::string& name, const std::string& base_dir, const GltfOptions& options) {
+  return build_scene(read_model(name, options, &bytes, base_dir), name, options);
+}
+
+namespace {
+
+Scene build_scene(const tinygltf::Model& model, const std::string& path, const GltfOptions& options) {
   Scene scene;
   scene.source = path;
-  const tinygltf::Model model = read_model(path, options);
   Context c{model, path, scene, options, {}, {}, {}, {}, false, {}, 0, 0, {}, {}};
   scene.render.shutter_open = options.shutter_open;
   scene.render.shutter_close = options.shutter_close;
@@ -302,4 +323,5 @@ Scene load_gltf(const std::string& path, const GltfOptions& options) {
   return scene;
 }
 
+}  // namespace
 }  // namespace lancer
