@@ -75,5 +75,6 @@ add_executable(lancer-mkgltf tools/mkgltf.cpp)
 target_link_libraries(lancer-mkgltf PRIVATE glm::glm nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
 
 if(LANCER_FUZZ)
+  enable_testing()
   add_subdirectory(fuzz)
 endif()
