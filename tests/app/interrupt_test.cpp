@@ -44,6 +44,12 @@ int wait_exit(pid_t pid) {
 }
 
 // about 1.5 s on one thread, in passes of 16 spp
+/// Waits (up to a minute) until path exists: the render has finished at least one pass.
+bool wait_for_file(const std::string& path) {
+  for (int i = 0; i < 6000 && !test::file_exists(path); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  return test::file_exists(path);
+}
+
 const std::vector<std::string> slow = {"render", "--width", "160", "--height", "160", "--spp", "128", "--threads", "1"};
 
 std::vector<std::string> with(std::vector<std::string> a, std::initializer_list<std::string> more) {
@@ -57,8 +63,9 @@ TEST(Interrupt, SignalsWritePartialImagesThatResumeBitIdentically) {
   const Image full = read_image(dir + "/full.exr");
   for (int sig : {SIGINT, SIGTERM}) {
     const std::string out = dir + "/part" + std::to_string(sig) + ".exr";
-    const pid_t pid = start(with(slow, {"-o", out}));
-    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    // frequent checkpoints tell when a pass is done: then interrupt
+    const pid_t pid = start(with(slow, {"-o", out, "--checkpoint", "0.01"}));
+    ASSERT_TRUE(wait_for_file(out));
     kill(pid, sig);
     EXPECT_EQ(wait_exit(pid), 128 + sig);
     const Image partial = read_image(out);
@@ -89,8 +96,8 @@ TEST(Interrupt, ASecondSignalExitsAtOnceAndCheckpointsSurviveAKill) {
   }
   // checkpoints every 0.2 s, then kill -9: the last checkpoint resumes to the full image
   const std::string ck = dir + "/ck.exr";
-  const pid_t p2 = start(with(slow, {"-o", ck, "--checkpoint", "0.1"}));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  const pid_t p2 = start(with(slow, {"-o", ck, "--checkpoint", "0.01"}));
+  ASSERT_TRUE(wait_for_file(ck));
   kill(p2, SIGKILL);
   wait_exit(p2);
   ASSERT_TRUE(test::file_exists(ck));
