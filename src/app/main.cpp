@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 
+// NOLINTNEXTLINE(bugprone-exception-escape): only building the CLI (fixed option tables) can throw outside the try blocks
 int main(int argc, char** argv) {
   CLI::App app{"lancer: a Whitted ray tracer (Embree, OpenImageIO). Renders scene files to EXR/PNG/JPEG.", "lancer"};
   app.set_version_flag("--version", std::string("lancer ") + lancer::version_string());

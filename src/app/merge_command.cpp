@@ -27,6 +27,7 @@ int run_merge(const std::vector<std::string>& pieces, const std::string& out) {
   check_output_path(out);
   if (image_kind_for(out) != ImageKind::Exr) throw UsageError(fmt::format("{}: merge writes EXR", out));
   std::vector<Image> images;
+  images.reserve(pieces.size());
   for (const auto& p : pieces) images.push_back(read_image(p));
   const Image& first = images.front();
   const int w = first.full_width > 0 ? first.full_width : first.width, h = first.full_height > 0 ? first.full_height : first.height;

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -28,7 +29,7 @@ void ProgressBar::update(double fraction) {
     return;
   }
   const int width = 30;
-  const int filled = int(fraction * width + 0.5);
+  const int filled = int(std::lround(fraction * width));
   const std::string bar = std::string(size_t(filled), '=') + std::string(size_t(width - filled), ' ');
   const std::string eta = fraction > 0.0 ? fmt::format("{:.1f} s", elapsed * (1.0 - fraction) / fraction) : "?";
   std::fprintf(stderr, "\r[%s] %3d%%  elapsed %.1f s  ETA %s   ", bar.c_str(), int(fraction * 100.0), elapsed, eta.c_str());

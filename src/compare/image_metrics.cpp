@@ -49,6 +49,7 @@ Image select_channels(const Image& image, const std::vector<std::string>& channe
   out.channels = channels;
   out.metadata = image.metadata;
   std::vector<int> idx;
+  idx.reserve(channels.size());
   for (const auto& name : channels) idx.push_back(channel_index(image, name));
   out.pixels.resize(size_t(image.width) * image.height * channels.size());
   const size_t n = size_t(image.width) * image.height;
@@ -73,7 +74,8 @@ std::vector<std::string> channels_to_compare(const Image& test, const Image& ref
       if (c.find('.') == std::string::npos) out.push_back(c);
     return out;
   };
-  const std::vector<std::string> a = primary(test), b = primary(reference);
+  const std::vector<std::string> a = primary(test);
+  std::vector<std::string> b = primary(reference);
   if (std::set<std::string>(a.begin(), a.end()) != std::set<std::string>(b.begin(), b.end())) {
     throw UsageError(fmt::format("the images have different channels (test {}, reference {}); choose with --channels",
                                  join(a), join(b)));

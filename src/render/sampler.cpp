@@ -158,7 +158,8 @@ Vec2 Sampler::get_2d_at(uint32_t dimension, uint32_t sub, uint32_t count) const 
       const uint32_t m = std::max(1U, uint32_t(std::ceil(std::sqrt(float(n)))));
       const uint32_t k = (n + m - 1) / m;
       const uint32_t c = permute(i, n, pattern);
-      return Vec2((float(c % m) + 0.5f) / float(m), (float(c / m) + 0.5f) / float(k));
+      const uint32_t column = c % m, row = c / m;  // the cell's grid coordinates
+      return Vec2((float(column) + 0.5f) / float(m), (float(row) + 0.5f) / float(k));
     }
     case SamplerKind::Stratified: return cmj_2d(i, n, pattern);
     case SamplerKind::Sobol: return sobol_owen_2d(i, pattern);
