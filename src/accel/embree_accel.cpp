@@ -49,7 +49,7 @@ void sphere_bounds(const RTCBoundsFunctionArguments* args) {
 /// Nearest root of |o + t d - c| = r inside (tnear, tfar), or -1. Uses the stable form of
 /// Haines et al. (Ray Tracing Gems, ch. 7) and rejects roots within the error bound of t = 0, so
 /// a ray leaving the sphere's surface does not hit it again.
-float sphere_root(const AccelSphere& s, const Vec3& o, const Vec3& d, float tnear, float tfar) {
+float root(const AccelSphere& s, const Vec3& o, const Vec3& d, float tnear, float tfar) {
   const Vec3 f = o - s.center;
   const float a = glm::dot(d, d);
   const float b = glm::dot(f, d);  // half of the usual b
@@ -69,44 +69,6 @@ float sphere_root(const AccelSphere& s, const Vec3& o, const Vec3& d, float tnea
   return -1.0f;
 }
 
-void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
-  const auto* s = static_cast<const AccelSphere*>(args->geometryUserPtr);
-  const unsigned n = args->N;
-  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, n);
-  RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, n);
-  for (unsigned i = 0; i < n; ++i) {
-    if (args->valid[i] != -1) continue;
-    const Vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
-    const Vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
-    const float t = sphere_root(*s, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i));
-    if (t < 0.0f) continue;
-    const Vec3 ng = o + t * d - s->center;
-    RTCRayN_tfar(ray, n, i) = t;
-    RTCHitN_Ng_x(hit, n, i) = ng.x;
-    RTCHitN_Ng_y(hit, n, i) = ng.y;
-    RTCHitN_Ng_z(hit, n, i) = ng.z;
-    RTCHitN_u(hit, n, i) = 0.0f;
-    RTCHitN_v(hit, n, i) = 0.0f;
-    RTCHitN_primID(hit, n, i) = args->primID;
-    RTCHitN_geomID(hit, n, i) = args->geomID;
-    RTCHitN_instID(hit, n, i, 0) = args->context->instID[0];
-  }
-}
-
-void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
-  const auto* s = static_cast<const AccelSphere*>(args->geometryUserPtr);
-  const unsigned n = args->N;
-  RTCRayN* ray = args->ray;
-  for (unsigned i = 0; i < n; ++i) {
-    if (args->valid[i] != -1) continue;
-    const Vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
-    const Vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
-    if (sphere_root(*s, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i)) >= 0.0f) {
-      RTCRayN_tfar(ray, n, i) = -std::numeric_limits<float>::infinity();
-    }
-  }
-}
-
 void disk_bounds(const RTCBoundsFunctionArguments* args) {
   const auto* d = static_cast<const AccelDisk*>(args->geometryUserPtr);
   // per axis, the disk extends r * sqrt(1 - n_i^2) from its centre
@@ -122,7 +84,7 @@ void disk_bounds(const RTCBoundsFunctionArguments* args) {
 
 /// Ray parameter of the disk's plane within the disk, or -1; rejects t inside the error bound
 /// of t = 0 (a ray leaving the disk).
-float disk_root(const AccelDisk& d, const Vec3& o, const Vec3& dir, float tnear, float tfar) {
+float root(const AccelDisk& d, const Vec3& o, const Vec3& dir, float tnear, float tfar) {
   const float denom = glm::dot(d.normal, dir);
   if (denom == 0.0f) return -1.0f;
   const Vec3 f = d.center - o;
@@ -133,21 +95,27 @@ float disk_root(const AccelDisk& d, const Vec3& o, const Vec3& dir, float tnear,
   return glm::dot(r, r) <= d.radius * d.radius ? t : -1.0f;
 }
 
-void disk_intersect(const RTCIntersectFunctionNArguments* args) {
-  const auto* d = static_cast<const AccelDisk*>(args->geometryUserPtr);
+Vec3 normal_at(const AccelSphere& s, const Vec3& p) { return p - s.center; }
+Vec3 normal_at(const AccelDisk& d, const Vec3&) { return d.normal; }
+
+/// Embree callbacks of an analytic user geometry S, given root() and normal_at() for S.
+template <typename S>
+void user_intersect(const RTCIntersectFunctionNArguments* args) {
+  const auto* shape = static_cast<const S*>(args->geometryUserPtr);
   const unsigned n = args->N;
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, n);
   RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, n);
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] != -1) continue;
     const Vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
-    const Vec3 dir(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
-    const float t = disk_root(*d, o, dir, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i));
+    const Vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
+    const float t = root(*shape, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i));
     if (t < 0.0f) continue;
+    const Vec3 ng = normal_at(*shape, o + t * d);
     RTCRayN_tfar(ray, n, i) = t;
-    RTCHitN_Ng_x(hit, n, i) = d->normal.x;
-    RTCHitN_Ng_y(hit, n, i) = d->normal.y;
-    RTCHitN_Ng_z(hit, n, i) = d->normal.z;
+    RTCHitN_Ng_x(hit, n, i) = ng.x;
+    RTCHitN_Ng_y(hit, n, i) = ng.y;
+    RTCHitN_Ng_z(hit, n, i) = ng.z;
     RTCHitN_u(hit, n, i) = 0.0f;
     RTCHitN_v(hit, n, i) = 0.0f;
     RTCHitN_primID(hit, n, i) = args->primID;
@@ -156,15 +124,16 @@ void disk_intersect(const RTCIntersectFunctionNArguments* args) {
   }
 }
 
-void disk_occluded(const RTCOccludedFunctionNArguments* args) {
-  const auto* d = static_cast<const AccelDisk*>(args->geometryUserPtr);
+template <typename S>
+void user_occluded(const RTCOccludedFunctionNArguments* args) {
+  const auto* shape = static_cast<const S*>(args->geometryUserPtr);
   const unsigned n = args->N;
   RTCRayN* ray = args->ray;
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] != -1) continue;
     const Vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
-    const Vec3 dir(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
-    if (disk_root(*d, o, dir, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i)) >= 0.0f) {
+    const Vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
+    if (root(*shape, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i)) >= 0.0f) {
       RTCRayN_tfar(ray, n, i) = -std::numeric_limits<float>::infinity();
     }
   }
@@ -246,8 +215,8 @@ struct EmbreeAccel::Impl {
     rtcSetGeometryUserPrimitiveCount(g, 1);
     rtcSetGeometryUserData(g, const_cast<AccelSphere*>(sphere));
     rtcSetGeometryBoundsFunction(g, sphere_bounds, nullptr);
-    rtcSetGeometryIntersectFunction(g, sphere_intersect);
-    rtcSetGeometryOccludedFunction(g, sphere_occluded);
+    rtcSetGeometryIntersectFunction(g, user_intersect<AccelSphere>);
+    rtcSetGeometryOccludedFunction(g, user_occluded<AccelSphere>);
     rtcCommitGeometry(g);
     return g;
   }
@@ -257,8 +226,8 @@ struct EmbreeAccel::Impl {
     rtcSetGeometryUserPrimitiveCount(g, 1);
     rtcSetGeometryUserData(g, const_cast<AccelDisk*>(disk));
     rtcSetGeometryBoundsFunction(g, disk_bounds, nullptr);
-    rtcSetGeometryIntersectFunction(g, disk_intersect);
-    rtcSetGeometryOccludedFunction(g, disk_occluded);
+    rtcSetGeometryIntersectFunction(g, user_intersect<AccelDisk>);
+    rtcSetGeometryOccludedFunction(g, user_occluded<AccelDisk>);
     rtcCommitGeometry(g);
     return g;
   }

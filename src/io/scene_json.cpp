@@ -174,6 +174,30 @@ struct Parser {
     return it->second;
   }
 
+  /// The analytic geometry keys (center, radius; normal for disks) shared by shapes and area lights.
+  void add_sphere(JsonObject& o, Shape& shape) {
+    Sphere sphere;
+    sphere.center = o.get_vec3("center", DVec3(0.0));
+    sphere.radius = o.get_number("radius", 1.0);
+    if (!(sphere.radius > 0.0)) o.fail("radius", "must be > 0");
+    shape.kind = GeometryKind::Sphere;
+    shape.geometry = uint32_t(scene.spheres.size());
+    scene.spheres.push_back(sphere);
+  }
+
+  void add_disk(JsonObject& o, Shape& shape, const DVec3& default_normal) {
+    Disk disk;
+    disk.center = o.get_vec3("center", DVec3(0.0));
+    disk.normal = o.get_vec3("normal", default_normal);
+    if (glm::length(disk.normal) == 0.0) o.fail("normal", "has zero length");
+    disk.normal = glm::normalize(disk.normal);
+    disk.radius = o.get_number("radius", 1.0);
+    if (!(disk.radius > 0.0)) o.fail("radius", "must be > 0");
+    shape.kind = GeometryKind::Disk;
+    shape.geometry = uint32_t(scene.disks.size());
+    scene.disks.push_back(disk);
+  }
+
   uint32_t add_mesh(TriangleMesh mesh) {
     scene.meshes.push_back(std::move(mesh));
     return uint32_t(scene.meshes.size() - 1);
@@ -271,25 +295,10 @@ struct Parser {
       shape.motion = read_motion(s);
     }
     if (type == "sphere") {
-      Sphere sphere;
-      sphere.center = s.get_vec3("center", DVec3(0.0));
-      sphere.radius = s.get_number("radius", 1.0);
-      if (!(sphere.radius > 0.0)) s.fail("radius", "must be > 0");
-      shape.kind = GeometryKind::Sphere;
-      shape.geometry = uint32_t(scene.spheres.size());
-      scene.spheres.push_back(sphere);
+      add_sphere(s, shape);
       s.check_unused({"type", "name", "material", "transform", "motion", "center", "radius"});
     } else if (type == "disk") {
-      Disk disk;
-      disk.center = s.get_vec3("center", DVec3(0.0));
-      disk.normal = s.get_vec3("normal", DVec3(0, 0, 1));
-      if (glm::length(disk.normal) == 0.0) s.fail("normal", "has zero length");
-      disk.normal = glm::normalize(disk.normal);
-      disk.radius = s.get_number("radius", 1.0);
-      if (!(disk.radius > 0.0)) s.fail("radius", "must be > 0");
-      shape.kind = GeometryKind::Disk;
-      shape.geometry = uint32_t(scene.disks.size());
-      scene.disks.push_back(disk);
+      add_disk(s, shape, DVec3(0, 0, 1));
       s.check_unused({"type", "name", "material", "transform", "motion", "center", "normal", "radius"});
     } else if (type == "quad") {
       const std::vector<Vec3> v = vec3_list(s, "vertices");
@@ -377,25 +386,10 @@ struct Parser {
       shape.geometry = add_mesh(make_quad_mesh(v[0], v[1], v[2], v[3]));
       l.check_unused({"type", "name", "radiance", "two_sided", "transform", "vertices"});
     } else if (type == "disk") {
-      Disk disk;
-      disk.center = l.get_vec3("center", DVec3(0.0));
-      disk.normal = l.get_vec3("normal", DVec3(0, -1, 0));
-      if (glm::length(disk.normal) == 0.0) l.fail("normal", "has zero length");
-      disk.normal = glm::normalize(disk.normal);
-      disk.radius = l.get_number("radius", 1.0);
-      if (!(disk.radius > 0.0)) l.fail("radius", "must be > 0");
-      shape.kind = GeometryKind::Disk;
-      shape.geometry = uint32_t(scene.disks.size());
-      scene.disks.push_back(disk);
+      add_disk(l, shape, DVec3(0, -1, 0));  // a disk light faces down by default
       l.check_unused({"type", "name", "radiance", "two_sided", "transform", "center", "normal", "radius"});
     } else {
-      Sphere sphere;
-      sphere.center = l.get_vec3("center", DVec3(0.0));
-      sphere.radius = l.get_number("radius", 1.0);
-      if (!(sphere.radius > 0.0)) l.fail("radius", "must be > 0");
-      shape.kind = GeometryKind::Sphere;
-      shape.geometry = uint32_t(scene.spheres.size());
-      scene.spheres.push_back(sphere);
+      add_sphere(l, shape);
       l.check_unused({"type", "name", "radiance", "two_sided", "transform", "center", "radius"});
     }
     scene.shapes.push_back(shape);
