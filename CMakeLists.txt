@@ -49,7 +49,7 @@ target_link_libraries(lancer_core
   PUBLIC glm::glm
   PRIVATE embree TBB::tbb OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json fmt::fmt)
 
-file(GLOB LANCER_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
+file(GLOB_RECURSE LANCER_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(lancer ${LANCER_APP_SOURCES})
 target_link_libraries(lancer PRIVATE lancer_core CLI11::CLI11 fmt::fmt TBB::tbb nlohmann_json::nlohmann_json)
 target_include_directories(lancer PRIVATE src)

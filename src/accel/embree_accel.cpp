@@ -1,10 +1,14 @@
 // All Embree calls live here: device, scenes, triangle/sphere/instance geometry, ray queries.
 #include "lancer/accel/embree_accel.h"
+#include "lancer/accel/ray_recorder.h"
 
 #include <embree3/rtcore.h>
 
 #include "lancer/core/hash.h"
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -14,6 +18,8 @@
 
 namespace lancer {
 namespace {
+
+thread_local RayRecorder* t_recorder = nullptr;
 
 // Embree reports errors through this callback (C code: no exception may cross it); the message
 // is kept and raised by the next commit.
@@ -163,10 +169,19 @@ void alpha_filter(const RTCFilterFunctionNArguments* args) {
   }
 }
 
+// counts the bytes Embree holds (BVHs, build scratch) for the memory-per-triangle figures
+bool memory_monitor(void* user, ssize_t bytes, bool /*post*/) {
+  static_cast<std::atomic<int64_t>*>(user)->fetch_add(int64_t(bytes), std::memory_order_relaxed);
+  return true;
+}
+
 }  // namespace
 
 struct EmbreeAccel::Impl {
   AccelOptions options;
+  std::atomic<int64_t> bytes{0};
+  int64_t peak_bytes = 0;
+  double build_seconds = 0.0;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::vector<RTCScene> prototypes;
@@ -240,7 +255,9 @@ struct EmbreeAccel::Impl {
   uint32_t add_prototype(RTCGeometry g) {
     RTCScene s = new_scene();
     attach(s, g, 0);
+    const auto start = std::chrono::steady_clock::now();
     rtcCommitScene(s);
+    build_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     prototypes.push_back(s);
     return uint32_t(prototypes.size() - 1);
   }
@@ -252,6 +269,7 @@ EmbreeAccel::EmbreeAccel(const AccelOptions& options) : m_impl(std::make_unique<
   m_impl->device = rtcNewDevice(config.c_str());
   if (!m_impl->device) throw std::runtime_error("cannot create the Embree device");
   rtcSetDeviceErrorFunction(m_impl->device, embree_error, &m_impl->error);
+  rtcSetDeviceMemoryMonitorFunction(m_impl->device, memory_monitor, &m_impl->bytes);
   m_impl->scene = m_impl->new_scene();
 }
 
@@ -311,11 +329,24 @@ void EmbreeAccel::add_motion_instance(uint32_t object, uint32_t prototype, const
 
 void EmbreeAccel::commit() {
   m_impl->raise_error();
+  const auto start = std::chrono::steady_clock::now();
   rtcCommitScene(m_impl->scene);
+  m_impl->build_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   m_impl->raise_error();
 }
 
+size_t EmbreeAccel::memory_bytes() const { return size_t(std::max<int64_t>(0, m_impl->bytes.load())); }
+double EmbreeAccel::build_seconds() const { return m_impl->build_seconds; }
+const void* EmbreeAccel::native_scene() const { return m_impl->scene; }
+
+void set_thread_ray_recorder(RayRecorder* recorder) { t_recorder = recorder; }
+RayRecorder* thread_ray_recorder() { return t_recorder; }
+
 bool EmbreeAccel::intersect(const Ray& ray, RawHit& hit) const {
+  if (t_recorder) {
+    t_recorder->rays.push_back({ray, false, t_recorder->next_is_camera});
+    t_recorder->next_is_camera = false;
+  }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
@@ -344,6 +375,7 @@ bool EmbreeAccel::intersect(const Ray& ray, RawHit& hit) const {
 }
 
 bool EmbreeAccel::occluded(const Ray& ray) const {
+  if (t_recorder) t_recorder->rays.push_back({ray, true, false});
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay r;

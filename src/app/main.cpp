@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   commands["info"] = lancer::app::add_info_command(app);
   commands["compare"] = lancer::app::add_compare_command(app);
   commands["merge"] = lancer::app::add_merge_command(app);
+  commands["bench"] = lancer::app::add_bench_command(app);
 
   try {
     app.parse(argc, argv);

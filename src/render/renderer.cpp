@@ -21,6 +21,7 @@ struct ThreadState {
   WhittedIntegrator integrator;  // one per thread: it keeps per-call scratch state
   RayCounts counts;
   std::vector<PendingRay> stack;
+  RayRecorder recorder;  // with options.record_rays
 };
 
 using Clock = std::chrono::steady_clock;
@@ -73,6 +74,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   auto render_tile = [&](int t) {
     if (options.stop && options.stop->load() >= 2) return;  // abandon the pass
     ThreadState& state = states.local();
+    if (options.record_rays) set_thread_ray_recorder(&state.recorder);
     Sampler sampler(options.sampler, rs.spp, rs.seed);
     const int x0 = std::max(cx0, (tx_first + t % tiles_x) * tile), y0 = std::max(cy0, (ty_first + t / tiles_x) * tile);
     const int x1 = std::min((tx_first + t % tiles_x + 1) * tile, cx1), y1 = std::min((ty_first + t / tiles_x + 1) * tile, cy1);
@@ -88,6 +90,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
           // lens and time samples only for scenes that use them
           const Vec2 lens = camera.has_aperture() ? sampler.get_2d_at(Sampler::lens_dimension) : Vec2(0.5f);
           const float time = moving ? sampler.get_1d_at(Sampler::time_dimension) : 0.0f;
+          if (options.record_rays) state.recorder.next_is_camera = true;
           Rgb l = state.integrator.li(camera.generate(px, py, lens, time), sampler, state.counts, state.stack);
           if (!is_finite(l)) {
             if (inside) ++state.counts.nonfinite_samples;
@@ -111,6 +114,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
         }
       }
     }
+    if (options.record_rays) set_thread_ray_recorder(nullptr);
     const int done = ++tiles_done;
     if (options.progress && progress_mutex.try_lock()) {
       const auto now = Clock::now();
@@ -146,7 +150,10 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   }
   out.spp_done = spp_done;
   out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  for (const ThreadState& s : states) out.counts += s.counts;
+  for (ThreadState& s : states) {
+    out.counts += s.counts;
+    if (options.record_rays) out.rays.push_back(std::move(s.recorder));
+  }
   if (options.progress) options.progress(1.0);
   return out;
 }

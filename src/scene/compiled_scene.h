@@ -20,15 +20,21 @@ struct CompiledMesh {
   size_t vertex_count() const { return positions.empty() ? 0 : positions.size() - 1; }
 };
 
+/// Where an instanced object sits in render space.
+struct Placement {
+  Mat4 render_from_object{1.0f};
+  Mat4 object_from_render{1.0f};
+  Mat3 normal_from_object{1.0f};  // inverse transpose of the linear part
+};
+
 /// One top-level object; its index is the Embree geometry id.
 struct CompiledObject {
   GeometryKind kind = GeometryKind::Mesh;
   uint32_t geometry = 0;  // into meshes or spheres
   uint32_t material = 0;
   bool instanced = false;
-  Mat4 render_from_object{1.0f};
-  Mat4 object_from_render{1.0f};
-  Mat3 normal_from_object{1.0f};  // inverse transpose of the linear part
+  bool needs_uv = false;  // its material reads a texture (analytic shapes skip the uv otherwise)
+  Placement placement;  // instanced objects (at shutter open when moving)
   std::vector<InstanceStep> motion;  // rigid motion steps over the shutter (render space)
 };
 

@@ -105,9 +105,9 @@ std::vector<InstanceStep> motion_steps(const Shape& shape, double open, double c
 void set_motion(CompiledObject& object, std::vector<InstanceStep> steps) {
   object.instanced = true;
   object.motion = std::move(steps);
-  object.render_from_object = motion_transform(object.motion, 0.0f);
-  object.object_from_render = glm::inverse(object.render_from_object);
-  object.normal_from_object = glm::transpose(glm::inverse(Mat3(object.render_from_object)));
+  object.placement.render_from_object = motion_transform(object.motion, 0.0f);
+  object.placement.object_from_render = glm::inverse(object.placement.render_from_object);
+  object.placement.normal_from_object = glm::transpose(glm::inverse(Mat3(object.placement.render_from_object)));
 }
 
 /// Alpha coverage at a hit: MASK keeps alpha >= cutoff, BLEND keeps a hash-chosen fraction alpha.
@@ -125,9 +125,9 @@ bool accept_alpha(const void* user, uint32_t prim, float u, float v, uint32_t ra
 
 void set_instance_transform(CompiledObject& object, const DMat4& render_from_object) {
   object.instanced = true;
-  object.render_from_object = Mat4(render_from_object);
-  object.object_from_render = Mat4(glm::inverse(render_from_object));
-  object.normal_from_object = Mat3(glm::transpose(glm::inverse(glm::dmat3(render_from_object))));
+  object.placement.render_from_object = Mat4(render_from_object);
+  object.placement.object_from_render = Mat4(glm::inverse(render_from_object));
+  object.placement.normal_from_object = Mat3(glm::transpose(glm::inverse(glm::dmat3(render_from_object))));
 }
 
 void column_major_3x4(const Mat4& m, float out[12]) {
@@ -238,6 +238,9 @@ void Scene::commit(const AccelOptions& options) {
     CompiledObject object;
     object.kind = shape.kind;
     object.material = shape.material;
+    const Material& mat = materials[shape.material];
+    object.needs_uv = mat.albedo_texture >= 0 || mat.metallic_roughness_texture >= 0 || mat.normal_texture >= 0 ||
+                      mat.emission_texture >= 0;
     const DMat4 m = render_from_world * shape.world_at(render.shutter_open);
     const bool moving = shutter && shape.motion.size() >= 2;
     c->motion |= moving;
@@ -286,7 +289,7 @@ void Scene::commit(const AccelOptions& options) {
         object.geometry = it->second.second;
         set_instance_transform(object, m);
         float xfm[12];
-        column_major_3x4(object.render_from_object, xfm);
+        column_major_3x4(object.placement.render_from_object, xfm);
         c->accel.add_instance(id, it->second.first, xfm);
       }
     } else if (shape.kind == GeometryKind::Sphere) {
@@ -301,7 +304,7 @@ void Scene::commit(const AccelOptions& options) {
         c->spheres.push_back({Vec3(sphere.center), float(sphere.radius)});
         set_instance_transform(object, m);
         float xfm[12];
-        column_major_3x4(object.render_from_object, xfm);
+        column_major_3x4(object.placement.render_from_object, xfm);
         c->accel.add_instance(id, c->accel.add_sphere_prototype(&c->spheres.back()), xfm);
       }
     } else {
@@ -317,7 +320,7 @@ void Scene::commit(const AccelOptions& options) {
         c->disks.push_back({Vec3(disk.center), Vec3(glm::normalize(disk.normal)), float(disk.radius)});
         set_instance_transform(object, m);
         float xfm[12];
-        column_major_3x4(object.render_from_object, xfm);
+        column_major_3x4(object.placement.render_from_object, xfm);
         c->accel.add_instance(id, c->accel.add_disk_prototype(&c->disks.back()), xfm);
       }
     }
@@ -445,5 +448,7 @@ const std::vector<float>& Scene::emitter_power_cdf() const { return m_compiled->
 int32_t Scene::emitter_of_object(uint32_t object) const { return m_compiled->emitter_of_object[object]; }
 const CameraRays& Scene::camera_rays() const { return m_compiled->camera; }
 bool Scene::occluded(const Ray& ray) const { return m_compiled->accel.occluded(ray); }
+
+const EmbreeAccel& Scene::accel() const { return m_compiled->accel; }
 
 }  // namespace lancer

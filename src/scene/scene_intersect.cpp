@@ -58,20 +58,21 @@ void triangle_point(const CompiledMesh& mesh, uint32_t prim, float u, float v, f
 }
 
 /// Point on a sphere, reprojected onto its surface (pbrt-v3, section 3.9.4).
-void sphere_point(const AccelSphere& s, const Vec3& p_approx, SurfaceInteraction& si) {
+void sphere_point(const AccelSphere& s, const Vec3& p_approx, bool needs_uv, SurfaceInteraction& si) {
   const Vec3 n = normalize_or(p_approx - s.center, Vec3(0.0f, 0.0f, 1.0f));
   const Vec3 offset = s.radius * n;
   si.p = s.center + offset;
   si.p_error = gamma_bound(5) * glm::abs(offset) + gamma_bound(2) * glm::abs(si.p);
   si.ng = n;
   si.ns = n;
+  si.p_shadow = si.p;
+  if (!needs_uv) return;
   const float phi = std::atan2(n.z, n.x);
   si.uv = Vec2(0.5f + phi * (0.5f * inv_pi), std::acos(glm::clamp(n.y, -1.0f, 1.0f)) * inv_pi);
-  si.p_shadow = si.p;
 }
 
 /// Point on a disk, projected onto its plane.
-void disk_point(const AccelDisk& d, const Vec3& p_approx, SurfaceInteraction& si) {
+void disk_point(const AccelDisk& d, const Vec3& p_approx, bool needs_uv, SurfaceInteraction& si) {
   const Vec3 r = p_approx - d.center;
   const Vec3 in_plane = r - glm::dot(r, d.normal) * d.normal;
   si.p = d.center + in_plane;
@@ -79,6 +80,7 @@ void disk_point(const AccelDisk& d, const Vec3& p_approx, SurfaceInteraction& si
   si.ng = d.normal;
   si.ns = d.normal;
   si.p_shadow = si.p;
+  if (!needs_uv) return;
   Vec3 t, b;
   orthonormal_basis(d.normal, t, b);
   const float phi = std::atan2(glm::dot(in_plane, b), glm::dot(in_plane, t));
@@ -86,7 +88,7 @@ void disk_point(const AccelDisk& d, const Vec3& p_approx, SurfaceInteraction& si
 }
 
 /// Moves an object-space interaction to render space, growing the error bound (pbrt-v3 2.8.5).
-void to_render_space(const CompiledObject& o, SurfaceInteraction& si) {
+void to_render_space(const Placement& o, SurfaceInteraction& si) {
   const Mat4& m = o.render_from_object;
   const Mat3 abs_m(glm::abs(Vec3(m[0])), glm::abs(Vec3(m[1])), glm::abs(Vec3(m[2])));
   const Vec3 p = Vec3(m * Vec4(si.p, 1.0f));
@@ -104,17 +106,16 @@ void to_render_space(const CompiledObject& o, SurfaceInteraction& si) {
 bool Scene::intersect(const Ray& ray, SurfaceInteraction& si) const {
   RawHit hit;
   if (!m_compiled->accel.intersect(ray, hit)) return false;
-  const CompiledObject* object_ptr = &m_compiled->objects[hit.object];
-  CompiledObject at_time;
-  if (!object_ptr->motion.empty()) {
+  const CompiledObject& object = m_compiled->objects[hit.object];
+  const Placement* place = &object.placement;
+  Placement at_time;
+  if (!object.motion.empty()) {
     // a moving instance: its transform at this ray's time
-    at_time = *object_ptr;
-    at_time.render_from_object = motion_transform(at_time.motion, ray.time);
+    at_time.render_from_object = motion_transform(object.motion, ray.time);
     at_time.object_from_render = glm::inverse(at_time.render_from_object);
     at_time.normal_from_object = glm::transpose(glm::inverse(Mat3(at_time.render_from_object)));
-    object_ptr = &at_time;
+    place = &at_time;
   }
-  const CompiledObject& object = *object_ptr;
   si.time = ray.time;
   si.t = hit.t;
   si.material = object.material;
@@ -124,11 +125,11 @@ bool Scene::intersect(const Ray& ray, SurfaceInteraction& si) const {
     triangle_point(m_compiled->meshes[object.geometry], hit.primitive, hit.u, hit.v, ray.time, si);
   } else {
     Vec3 p = ray.at(hit.t);
-    if (object.instanced) p = Vec3(object.object_from_render * Vec4(p, 1.0f));
-    if (object.kind == GeometryKind::Sphere) sphere_point(m_compiled->spheres[object.geometry], p, si);
-    else disk_point(m_compiled->disks[object.geometry], p, si);
+    if (object.instanced) p = Vec3(place->object_from_render * Vec4(p, 1.0f));
+    if (object.kind == GeometryKind::Sphere) sphere_point(m_compiled->spheres[object.geometry], p, object.needs_uv, si);
+    else disk_point(m_compiled->disks[object.geometry], p, object.needs_uv, si);
   }
-  if (object.instanced) to_render_space(object, si);
+  if (object.instanced) to_render_space(*place, si);
   return true;
 }
 

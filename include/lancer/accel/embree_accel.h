@@ -92,6 +92,13 @@ class EmbreeAccel {
   bool intersect(const Ray& ray, RawHit& hit) const;
   bool occluded(const Ray& ray) const;
 
+  /// Bytes Embree holds now (BVHs and geometry copies), from its memory monitor.
+  size_t memory_bytes() const;
+  /// Seconds spent in Embree's BVH builds (prototypes as they are added, the top level in commit).
+  double build_seconds() const;
+  /// The RTCScene, for the ray replay of `lancer bench --trace-only` (src/accel/ray_replay.cpp).
+  const void* native_scene() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> m_impl;

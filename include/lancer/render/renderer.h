@@ -1,6 +1,7 @@
 // The pixel loop: image tiles over TBB, one sampler per pixel sample, results into the film.
 #pragma once
 
+#include "lancer/accel/ray_recorder.h"
 #include "lancer/render/film.h"
 #include "lancer/render/filter.h"
 #include "lancer/render/ray_counts.h"
@@ -38,6 +39,8 @@ struct RenderOptions {
   /// Resume: a film holding the first resume_spp samples per pixel (same crop and settings).
   const Film* resume_film = nullptr;
   int resume_spp = 0;
+  /// Keep every ray query (per thread, in order) for `lancer bench --trace-only`.
+  bool record_rays = false;
 };
 
 struct RenderOutput {
@@ -46,6 +49,7 @@ struct RenderOutput {
   int x0 = 0, y0 = 0;  // where the film sits in the full image
   RayCounts counts;
   double seconds = 0.0;
+  std::vector<RayRecorder> rays;  // with record_rays: each thread's queries in the order traced
 };
 
 /// The options a scene's render settings ask for (sampler, filter, depth, light sampling);

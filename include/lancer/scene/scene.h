@@ -81,6 +81,8 @@ class Scene {
   const MediumStack& camera_media() const;
   bool intersect(const Ray& ray, SurfaceInteraction& si) const;
   bool occluded(const Ray& ray) const;
+  /// The BVH (after commit), for the bench's ray replay and memory figures.
+  const EmbreeAccel& accel() const;
 
  private:
   struct Compiled;

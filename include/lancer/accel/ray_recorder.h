@@ -1,0 +1,30 @@
+// Recording the rays a render traces, so `lancer bench --trace-only` can replay exactly the same
+// queries through Embree without shading (the traversal ceiling for that ray mix).
+#pragma once
+
+#include "lancer/core/ray.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace lancer {
+
+/// One traced ray as Embree saw it: closest-hit or any-hit (occlusion) query.
+struct RecordedRay {
+  Ray ray;
+  bool shadow = false;   // rtcOccluded1 (true) or rtcIntersect1 (false)
+  bool camera = false;   // the closest-hit query of a camera ray (packet candidates)
+};
+
+/// Rays in the order one thread traced them (tiles keep their coherence).
+struct RayRecorder {
+  std::vector<RecordedRay> rays;
+  bool next_is_camera = false;  // set by the renderer before a camera ray's query
+};
+
+/// The calling thread's recorder (nullptr = not recording, the default): EmbreeAccel appends
+/// every query the thread makes while one is set.
+void set_thread_ray_recorder(RayRecorder* recorder);
+RayRecorder* thread_ray_recorder();
+
+}  // namespace lancer
