@@ -374,6 +374,41 @@ bool EmbreeAccel::intersect(const Ray& ray, RawHit& hit) const {
   return true;
 }
 
+void EmbreeAccel::intersect16(const Ray* rays, int n, RawHit* hits, bool* hit) const {
+  if (t_recorder) {
+    for (int i = 0; i < n; ++i) t_recorder->rays.push_back({rays[i], false, true});
+  }
+  alignas(64) int valid[16];
+  alignas(64) RTCRayHit16 rh;
+  for (int i = 0; i < 16; ++i) {
+    valid[i] = i < n ? -1 : 0;
+    const Ray& r = rays[i < n ? i : 0];
+    rh.ray.org_x[i] = r.o.x, rh.ray.org_y[i] = r.o.y, rh.ray.org_z[i] = r.o.z;
+    rh.ray.tnear[i] = r.tmin;
+    rh.ray.dir_x[i] = r.d.x, rh.ray.dir_y[i] = r.d.y, rh.ray.dir_z[i] = r.d.z;
+    rh.ray.time[i] = r.time;
+    rh.ray.tfar[i] = r.tmax;
+    rh.ray.mask[i] = ~0u;
+    rh.ray.id[i] = unsigned(i);
+    rh.ray.flags[i] = 0;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect16(valid, m_impl->scene, &context, &rh);
+  for (int i = 0; i < n; ++i) {
+    hit[i] = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    if (!hit[i]) continue;
+    hits[i].t = rh.ray.tfar[i];
+    hits[i].u = rh.hit.u[i];
+    hits[i].v = rh.hit.v[i];
+    hits[i].object = rh.hit.instID[0][i] != RTC_INVALID_GEOMETRY_ID ? rh.hit.instID[0][i] : rh.hit.geomID[i];
+    hits[i].primitive = rh.hit.primID[i];
+  }
+}
+
 bool EmbreeAccel::occluded(const Ray& ray) const {
   if (t_recorder) t_recorder->rays.push_back({ray, true, false});
   RTCIntersectContext context;

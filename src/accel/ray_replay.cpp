@@ -78,7 +78,7 @@ uint64_t trace_packet(RTCScene scene, const RecordedRay* const* rays, int n, boo
   }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  if (!shadow) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   uint64_t hits = 0;
   if (shadow) {
     rtcOccluded16(valid, scene, &context, &rh.ray);

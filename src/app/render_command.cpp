@@ -38,6 +38,7 @@ struct RenderArgs {
   bool no_glossy_mis = false;
   bool no_terminator_fix = false;
   bool robust = false;
+  bool no_packets = false;
   std::optional<float> aperture, focus_distance;
   std::vector<double> shutter;
   int tile_size = 16;
@@ -175,6 +176,7 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
 
   options.threads = a.threads;
   options.tile_size = a.tile_size;
+  options.camera_packets = !a.no_packets;
   options.track_variance = a.variance || (a.compare.noise_aware && reference);
   options.integrator.offset.fixed_epsilon = a.ray_epsilon;
   // the region: --crop X0,X1,Y0,Y1 or --tile I/N (the I-th of N horizontal bands)
@@ -351,6 +353,8 @@ Command add_render_command(CLI::App& app) {
   cmd->add_flag("--no-terminator-fix", args->no_terminator_fix,
                 "Shadow rays leave from the flat triangle, not from Hanika's lifted point (for comparison)");
   cmd->add_flag("--robust", args->robust, "Embree's robust (watertight) traversal, at a cost; see docs/stability.md");
+  cmd->add_flag("--no-packets", args->no_packets,
+                "Trace camera rays one by one instead of in 16-ray packets (same image; for measuring)");
   cmd->add_flag("--no-glossy-mis", args->no_glossy_mis,
                 "Glossy lobes see area lights by lobe sampling only (no MIS with light sampling): for checking MIS");
   cmd->add_option("--crop", args->crop, "Render only pixels X0,X1,Y0,Y1 (end exclusive); EXR data window = the crop")

@@ -65,6 +65,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
 
   const PixelFilter& filter = options.filter;
   const bool moving = scene.has_motion();
+  const bool packets = options.camera_packets;
   const bool own_pixel_only = filter.kind == FilterKind::Box && filter.radius <= 0.5f;
   // samples of pixels this far outside a tile still reach its pixels through the filter
   const int margin = own_pixel_only ? 0 : int(std::ceil(filter.radius - 0.5f));
@@ -78,6 +79,50 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
     Sampler sampler(options.sampler, rs.spp, rs.seed);
     const int x0 = std::max(cx0, (tx_first + t % tiles_x) * tile), y0 = std::max(cy0, (ty_first + t / tiles_x) * tile);
     const int x1 = std::min((tx_first + t % tiles_x + 1) * tile, cx1), y1 = std::min((ty_first + t / tiles_x + 1) * tile, cy1);
+    // the film's share of one sample: its own pixel, or every pixel of the tile its filter reaches
+    auto accumulate = [&](int sx, int sy, float px, float py, bool inside, Rgb l) {
+      if (!is_finite(l)) {
+        if (inside) ++state.counts.nonfinite_samples;
+        l = Rgb(0.0f);
+      }
+      if (own_pixel_only) {
+        pass_film.add(sx - cx0, sy - cy0, l);
+        return;
+      }
+      if (inside) pass_film.add_to_variance(sx - cx0, sy - cy0, l);
+      const int tx0 = std::max(x0, int(std::floor(px - filter.radius - 0.5f)));
+      const int tx1 = std::min(x1 - 1, int(std::ceil(px + filter.radius - 0.5f)));
+      const int ty0 = std::max(y0, int(std::floor(py - filter.radius - 0.5f)));
+      const int ty1 = std::min(y1 - 1, int(std::ceil(py + filter.radius - 0.5f)));
+      for (int ty = ty0; ty <= ty1; ++ty) {
+        for (int tx = tx0; tx <= tx1; ++tx) {
+          const float w = filter.eval(float(tx) + 0.5f - px, float(ty) + 0.5f - py);
+          if (w != 0.0f) pass_film.add_weighted(tx - cx0, ty - cy0, l, w);
+        }
+      }
+    };
+    // camera rays in packets of 16 consecutive samples (same order of film additions as one by one)
+    struct CameraSample {
+      int sx, sy, s;
+      float px, py;
+      bool inside;
+    };
+    CameraSample batch[16];
+    Ray rays[16];
+    RawHit hits[16];
+    bool hit[16];
+    int queued = 0;
+    auto flush = [&] {
+      if (queued == 0) return;
+      scene.accel().intersect16(rays, queued, hits, hit);
+      for (int i = 0; i < queued; ++i) {
+        const CameraSample& c = batch[i];
+        sampler.start(c.sx, c.sy, c.s);
+        accumulate(c.sx, c.sy, c.px, c.py, c.inside,
+                   state.integrator.li_from_hit(rays[i], hit[i] ? &hits[i] : nullptr, sampler, state.counts, state.stack));
+      }
+      queued = 0;
+    };
     // source pixels in raster order, then samples in index order: each target pixel receives its
     // contributions in the same order whatever the tile size, so images are bit-identical
     for (int sy = std::max(0, y0 - margin); sy < std::min(rs.height, y1 + margin); ++sy) {
@@ -90,30 +135,19 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
           // lens and time samples only for scenes that use them
           const Vec2 lens = camera.has_aperture() ? sampler.get_2d_at(Sampler::lens_dimension) : Vec2(0.5f);
           const float time = moving ? sampler.get_1d_at(Sampler::time_dimension) : 0.0f;
-          if (options.record_rays) state.recorder.next_is_camera = true;
-          Rgb l = state.integrator.li(camera.generate(px, py, lens, time), sampler, state.counts, state.stack);
-          if (!is_finite(l)) {
-            if (inside) ++state.counts.nonfinite_samples;
-            l = Rgb(0.0f);
-          }
-          if (own_pixel_only) {
-            pass_film.add(sx - cx0, sy - cy0, l);
+          const Ray ray = camera.generate(px, py, lens, time);
+          if (packets) {
+            batch[queued] = {sx, sy, s, px, py, inside};
+            rays[queued] = ray;
+            if (++queued == 16) flush();
             continue;
           }
-          if (inside) pass_film.add_to_variance(sx - cx0, sy - cy0, l);
-          const int tx0 = std::max(x0, int(std::floor(px - filter.radius - 0.5f)));
-          const int tx1 = std::min(x1 - 1, int(std::ceil(px + filter.radius - 0.5f)));
-          const int ty0 = std::max(y0, int(std::floor(py - filter.radius - 0.5f)));
-          const int ty1 = std::min(y1 - 1, int(std::ceil(py + filter.radius - 0.5f)));
-          for (int ty = ty0; ty <= ty1; ++ty) {
-            for (int tx = tx0; tx <= tx1; ++tx) {
-              const float w = filter.eval(float(tx) + 0.5f - px, float(ty) + 0.5f - py);
-              if (w != 0.0f) pass_film.add_weighted(tx - cx0, ty - cy0, l, w);
-            }
-          }
+          if (options.record_rays) state.recorder.next_is_camera = true;
+          accumulate(sx, sy, px, py, inside, state.integrator.li(ray, sampler, state.counts, state.stack));
         }
       }
     }
+    flush();
     if (options.record_rays) set_thread_ray_recorder(nullptr);
     const int done = ++tiles_done;
     if (options.progress && progress_mutex.try_lock()) {

@@ -128,6 +128,16 @@ void WhittedIntegrator::push_lobe(std::vector<PendingRay>& stack, const PendingR
 }
 
 Rgb WhittedIntegrator::li(const Ray& camera_ray, Sampler& sampler, RayCounts& counts, std::vector<PendingRay>& stack) const {
+  return li_from_hit(camera_ray, nullptr, sampler, counts, stack, false);
+}
+
+Rgb WhittedIntegrator::li_from_hit(const Ray& camera_ray, const RawHit* first_hit, Sampler& sampler, RayCounts& counts,
+                                   std::vector<PendingRay>& stack) const {
+  return li_from_hit(camera_ray, first_hit, sampler, counts, stack, true);
+}
+
+Rgb WhittedIntegrator::li_from_hit(const Ray& camera_ray, const RawHit* first_hit, Sampler& sampler, RayCounts& counts,
+                                   std::vector<PendingRay>& stack, bool first_known) const {
   Rgb radiance(0.0f);
   m_truncated = 0.0;
   stack.clear();
@@ -142,7 +152,14 @@ Rgb WhittedIntegrator::li(const Ray& camera_ray, Sampler& sampler, RayCounts& co
     }
 
     SurfaceInteraction si;
-    const bool hit = m_scene.intersect(pr.ray, si);
+    bool hit;
+    if (first_known) {  // the camera ray's query was made by the caller
+      first_known = false;
+      hit = first_hit != nullptr;
+      if (hit) m_scene.interaction(pr.ray, *first_hit, si);
+    } else {
+      hit = m_scene.intersect(pr.ray, si);
+    }
     // absorption over the segment inside the current medium (Beer-Lambert)
     const uint32_t medium = pr.media.top();
     if (medium != MediumStack::none) {

@@ -106,6 +106,11 @@ void to_render_space(const Placement& o, SurfaceInteraction& si) {
 bool Scene::intersect(const Ray& ray, SurfaceInteraction& si) const {
   RawHit hit;
   if (!m_compiled->accel.intersect(ray, hit)) return false;
+  interaction(ray, hit, si);
+  return true;
+}
+
+void Scene::interaction(const Ray& ray, const RawHit& hit, SurfaceInteraction& si) const {
   const CompiledObject& object = m_compiled->objects[hit.object];
   const Placement* place = &object.placement;
   Placement at_time;
@@ -130,7 +135,6 @@ bool Scene::intersect(const Ray& ray, SurfaceInteraction& si) const {
     else disk_point(m_compiled->disks[object.geometry], p, object.needs_uv, si);
   }
   if (object.instanced) to_render_space(*place, si);
-  return true;
 }
 
 }  // namespace lancer

@@ -11,8 +11,9 @@ TEST(Determinism, ExrPixelsBitIdenticalAcrossThreadsAndTiles) {
   const std::string dir = test::temp_dir("determinism");
   const std::string scene = std::string(LANCER_SOURCE_DIR) + "/scenes/whitted.json";
   const std::string common = " --width 80 --height 60 --spp 4 --seed 11";
+  // camera rays in 16-ray packets (the default) or one by one give the same pixels for static scenes
   const char* variants[] = {"--threads 1 --tile-size 16", "--threads 2 --tile-size 16", "--threads 2 --tile-size 5",
-                            "--threads 2 --tile-size 64"};
+                            "--threads 2 --tile-size 64", "--threads 2 --no-packets"};
   std::vector<Image> images;
   for (size_t i = 0; i < std::size(variants); ++i) {
     const std::string out = dir + "/v" + std::to_string(i) + ".exr";

@@ -91,6 +91,8 @@ class EmbreeAccel {
 
   bool intersect(const Ray& ray, RawHit& hit) const;
   bool occluded(const Ray& ray) const;
+  /// Closest hits of n <= 16 coherent rays in one rtcIntersect16 packet; hit[i] says which hit.
+  void intersect16(const Ray* rays, int n, RawHit* hits, bool* hit) const;
 
   /// Bytes Embree holds now (BVHs and geometry copies), from its memory monitor.
   size_t memory_bytes() const;

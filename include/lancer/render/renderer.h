@@ -39,6 +39,8 @@ struct RenderOptions {
   /// Resume: a film holding the first resume_spp samples per pixel (same crop and settings).
   const Film* resume_film = nullptr;
   int resume_spp = 0;
+  /// Camera rays traced 16 at a time (rtcIntersect16) instead of one by one; the image is the same.
+  bool camera_packets = true;
   /// Keep every ray query (per thread, in order) for `lancer bench --trace-only`.
   bool record_rays = false;
 };

@@ -3,6 +3,7 @@
 // by multiple importance sampling.
 #pragma once
 
+#include "lancer/accel/embree_accel.h"
 #include "lancer/core/color.h"
 #include "lancer/core/ray.h"
 #include "lancer/scene/medium_stack.h"
@@ -69,8 +70,14 @@ class WhittedIntegrator {
   /// Radiance along a camera ray. `stack` is scratch space reused across calls (no recursion:
   /// any max_depth is safe for the thread's stack).
   Rgb li(const Ray& ray, Sampler& sampler, RayCounts& counts, std::vector<PendingRay>& stack) const;
+  /// The same, with the camera ray's closest hit already found (a packet query): first_hit is
+  /// null for a miss.
+  Rgb li_from_hit(const Ray& ray, const RawHit* first_hit, Sampler& sampler, RayCounts& counts,
+                  std::vector<PendingRay>& stack) const;
 
  private:
+  Rgb li_from_hit(const Ray& ray, const RawHit* first_hit, Sampler& sampler, RayCounts& counts, std::vector<PendingRay>& stack,
+                  bool first_known) const;
   void shade(const PendingRay& pr, SurfaceInteraction& si, const Material& m, const Vec3& wo, Sampler& sampler,
              Rgb& radiance, RayCounts& counts, std::vector<PendingRay>& stack) const;
   template <typename Terms>

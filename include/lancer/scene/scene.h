@@ -81,6 +81,8 @@ class Scene {
   const MediumStack& camera_media() const;
   bool intersect(const Ray& ray, SurfaceInteraction& si) const;
   bool occluded(const Ray& ray) const;
+  /// The interaction for a hit the accel found along ray (intersect() = accel query + this).
+  void interaction(const Ray& ray, const RawHit& hit, SurfaceInteraction& si) const;
   /// The BVH (after commit), for the bench's ray replay and memory figures.
   const EmbreeAccel& accel() const;
 

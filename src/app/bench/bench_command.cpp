@@ -118,6 +118,7 @@ SceneBench bench_scene(const BenchArgs& a, size_t index) {
   const BenchReference ref = bench_reference(scene, req);
   sb.reference = ref.description;
   sb.reference_noise_relmse = ref.noise_relmse;
+  sb.reference_path = ref.path;
   const std::vector<std::string> rgb = {"R", "G", "B"};
   for (const Strategy& st : strategies(a, scene)) {
     for (int spp : a.spp) {
@@ -175,17 +176,22 @@ std::vector<TraceRow> trace_scene(const BenchArgs& a, const std::string& path) {
       row.triangles = scene.summary().triangles;
       row.build_seconds = scene.accel().build_seconds();
       row.bvh_bytes = double(scene.accel().memory_bytes());
-      std::vector<double> times;
+      std::vector<double> times, times_single;
       RayCounts counts;
       for (int k = 0; k < a.repeat; ++k) {
-        const RenderOutput out = render_image(scene, options_for(scene, {st.sampler, st.light_sampling, threads}, spp));
+        RenderOptions o = options_for(scene, {st.sampler, st.light_sampling, threads}, spp);
+        const RenderOutput out = render_image(scene, o);
         times.push_back(out.seconds);
         counts = out.counts;
+        o.camera_packets = false;
+        times_single.push_back(render_image(scene, o).seconds);
       }
       row.render = summarize(times);
+      row.render_single = summarize(times_single);
       row.rays = counts.total();
       RenderOptions record = options_for(scene, {st.sampler, st.light_sampling, threads}, spp);
       record.record_rays = true;
+      record.camera_packets = false;  // the replay decides how to group them
       const RenderOutput recorded = render_image(scene, record);
       const EmbreeAccel& accel = scene.accel();
       uint64_t replayed = 0;

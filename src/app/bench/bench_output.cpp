@@ -30,12 +30,13 @@ double mrays(uint64_t rays, const Timing& t) { return t.median > 0.0 ? double(ra
 std::string bench_csv(const std::vector<SceneBench>& scenes) {
   std::string out =
       "scene,sampler,light_sampling,threads,spp,repeats,seconds_median,seconds_min,seconds_max,camera_rays,shadow_rays,"
-      "reflection_rays,refraction_rays,mrays_per_s,rmse,relmse\n";
+      "reflection_rays,refraction_rays,mrays_per_s,rmse,relmse,width,height,reference\n";
   for (const SceneBench& s : scenes) {
     for (const BenchRow& r : s.rows) {
-      out += fmt::format("{},{},{},{},{},{},{:.6f},{:.6f},{:.6f},{},{},{},{},{:.3f},{:.6g},{:.6g}\n", s.name, r.strategy.sampler,
-                         r.strategy.light_sampling, r.strategy.threads, r.spp, r.repeats, r.seconds.median, r.seconds.min,
-                         r.seconds.max, r.camera, r.shadow, r.reflection, r.refraction, r.mrays_per_second(), r.rmse, r.relmse);
+      out += fmt::format("{},{},{},{},{},{},{:.6f},{:.6f},{:.6f},{},{},{},{},{:.3f},{:.6g},{:.6g},{},{},{}\n", s.name,
+                         r.strategy.sampler, r.strategy.light_sampling, r.strategy.threads, r.spp, r.repeats, r.seconds.median,
+                         r.seconds.min, r.seconds.max, r.camera, r.shadow, r.reflection, r.refraction, r.mrays_per_second(),
+                         r.rmse, r.relmse, s.width, s.height, s.reference_path);
     }
   }
   return out;
@@ -43,12 +44,13 @@ std::string bench_csv(const std::vector<SceneBench>& scenes) {
 
 std::string trace_csv(const std::vector<TraceRow>& rows) {
   std::string out =
-      "scene,accel,threads,spp,triangles,build_s,bvh_bytes,render_s,rays,render_mrays_per_s,replay_s,replay_mrays_per_s,ratio,"
+      "scene,accel,threads,spp,triangles,build_s,bvh_bytes,render_s,render_single_camera_rays_s,rays,render_mrays_per_s,replay_s,replay_mrays_per_s,ratio,"
       "camera_rays,camera_single_mrays_per_s,camera_packet16_mrays_per_s,shadow_rays,shadow_single_mrays_per_s,"
       "shadow_packet16_mrays_per_s\n";
   for (const TraceRow& r : rows) {
-    out += fmt::format("{},{},{},{},{},{:.4f},{:.0f},{:.4f},{},{:.3f},{:.4f},{:.3f},{:.3f},{},{:.3f},{:.3f},{},{:.3f},{:.3f}\n",
+    out += fmt::format("{},{},{},{},{},{:.4f},{:.0f},{:.4f},{:.4f},{},{:.3f},{:.4f},{:.3f},{:.3f},{},{:.3f},{:.3f},{},{:.3f},{:.3f}\n",
                        r.scene, r.accel, r.threads, r.spp, r.triangles, r.build_seconds, r.bvh_bytes, r.render.median,
+                       r.render_single.median,
                        r.rays, r.render_mrays(), r.replay.median, r.replay_mrays(),
                        r.replay_mrays() > 0.0 ? r.render_mrays() / r.replay_mrays() : 0.0, r.camera_rays,
                        mrays(r.camera_rays, r.camera_single), mrays(r.camera_rays, r.camera_packet), r.shadow_rays,
@@ -92,16 +94,18 @@ std::string bench_markdown(const std::vector<SceneBench>& scenes, double target,
 
 std::string trace_markdown(const std::vector<TraceRow>& rows) {
   std::string out =
-      "| scene | BVH | threads | spp | triangles | build s | BVH MB | render s | Mrays | render Mrays/s | replay Mrays/s | "
-      "render / replay | camera 1 → 16 Mrays/s | shadow 1 → 16 Mrays/s |\n"
+      "| scene | BVH | threads | spp | triangles | build s | BVH MB (B/tri) | render s: packets / single | Mrays | render Mrays/s | "
+      "replay Mrays/s | render / replay | replay camera 1 → 16 Mrays/s | replay shadow 1 → 16 Mrays/s |\n"
       "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const TraceRow& r : rows) {
     const double c1 = mrays(r.camera_rays, r.camera_single), c16 = mrays(r.camera_rays, r.camera_packet);
     const double s1 = mrays(r.shadow_rays, r.shadow_single), s16 = mrays(r.shadow_rays, r.shadow_packet);
-    out += fmt::format("| {} | {} | {} | {} | {} | {:.3f} | {:.1f} | {:.3f} | {} | {:.1f} | {:.1f} | {:.2f} | {:.1f} → {:.1f} ({:.2f}×) | "
-                       "{:.1f} → {:.1f} ({:.2f}×) |\n",
-                       r.scene, r.accel, r.threads, r.spp, r.triangles, r.build_seconds, r.bvh_bytes / (1024.0 * 1024.0),
-                       r.render.median, mega(r.rays), r.render_mrays(), r.replay_mrays(),
+    const std::string per_tri = r.triangles >= 1000 ? fmt::format(" ({:.0f})", r.bvh_bytes / double(r.triangles)) : "";
+    out += fmt::format("| {} | {} | {} | {} | {} | {:.3f} | {:.1f}{} | {:.3f} / {:.3f} ({:+.0f} %) | {} | {:.1f} | {:.1f} | {:.2f} | "
+                       "{:.1f} → {:.1f} ({:.2f}×) | {:.1f} → {:.1f} ({:.2f}×) |\n",
+                       r.scene, r.accel, r.threads, r.spp, r.triangles, r.build_seconds, r.bvh_bytes / (1024.0 * 1024.0), per_tri,
+                       r.render.median, r.render_single.median,
+                       r.render_single.median > 0.0 ? 100.0 * (r.render.median / r.render_single.median - 1.0) : 0.0, mega(r.rays), r.render_mrays(), r.replay_mrays(),
                        r.replay_mrays() > 0.0 ? r.render_mrays() / r.replay_mrays() : 0.0, c1, c16, c1 > 0.0 ? c16 / c1 : 0.0,
                        s1, s16, s1 > 0.0 ? s16 / s1 : 0.0);
   }

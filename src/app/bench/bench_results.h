@@ -52,6 +52,7 @@ struct SceneBench {
   std::string name;        // file stem
   int width = 0, height = 0;
   std::string reference;   // how the reference was made ("analytic ...", "1024 spp ...")
+  std::string reference_path;  // the reference file ("analytic" when computed)
   double reference_noise_relmse = 0.0;  // expected relMSE of the reference itself (0 = exact)
   uint64_t triangles = 0;
   double load_build_seconds = 0.0;
@@ -67,7 +68,8 @@ struct TraceRow {
   uint64_t triangles = 0;
   double build_seconds = 0.0;
   double bvh_bytes = 0.0;
-  Timing render;       // end-to-end render (no recording)
+  Timing render;        // end-to-end render (no recording), camera rays in 16-ray packets (the default)
+  Timing render_single; // the same with camera rays one by one
   uint64_t rays = 0, camera_rays = 0, shadow_rays = 0;
   Timing replay;       // all queries, recorded order, rtcIntersect1 / rtcOccluded1
   Timing camera_single, camera_packet, shadow_single, shadow_packet;

@@ -80,11 +80,13 @@ BenchReference bench_reference(Scene& scene, const ReferenceRequest& req) {
                                    ref.image.height, rs.width, rs.height));
     }
     ref.description = fmt::format("`{}`", req.given);
+    ref.path = req.given;
     return ref;
   }
   std::string why_not;
   if (auto exact = analytic_reference(scene, why_not)) {
     ref.image = std::move(*exact);
+    ref.path = "analytic";
     ref.description = "analytic (Lambert's polygon irradiance and I cos θ / d² on the diffuse plane, 8×8 points per pixel)";
     return ref;
   }
@@ -97,6 +99,7 @@ BenchReference bench_reference(Scene& scene, const ReferenceRequest& req) {
   const std::string dir = req.cache_dir.empty() ? default_cache_dir() : req.cache_dir;
   const std::string path = fmt::format("{}/{}-{:016x}.exr", dir, stem, fnv1a(key_text));
   ref.description = fmt::format("{} spp stratified render, cached as `{}`", req.spp, fs::path(path).filename().string());
+  ref.path = path;
   if (!req.refresh && fs::exists(path)) {
     ref.image = read_image(path);
     const auto it = ref.image.metadata.find("lancer:noise_relmse");

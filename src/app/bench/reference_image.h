@@ -12,6 +12,7 @@ namespace lancer::app {
 struct BenchReference {
   Image image;
   std::string description;
+  std::string path;           // the file it came from or was cached in ("analytic" when computed)
   double noise_relmse = 0.0;  // the reference's own expected relMSE (0 for exact images)
 };
 

@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""lancer against Mitsuba 3 (../shared/peers/mitsuba, Whitted integrator, LLVM backend) on the
+Cornell scenes, measured in one run on the same machine, errors against the same reference
+through `lancer compare --json`. Writes a Markdown fragment.
+
+  PY mitsuba_side_by_side.py --lancer build/release/lancer --peer ../shared/peers/mitsuba \
+      --reference cornell=REF.exr --reference cornell-area=REF.exr --out DIR --markdown OUT.md
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+
+SCENES = {"cornell": "cornell-whitted", "cornell-area": "cornell-area"}  # lancer scene -> peer scene name
+SPP = [1, 4, 16, 64]  # squares: Mitsuba's stratified sampler wants them
+
+
+def compare(lancer, test, ref):
+    r = subprocess.run([lancer, "compare", test, ref, "--json"], capture_output=True, text=True)
+    if r.returncode not in (0, 1):
+        sys.exit("lancer compare failed: " + r.stderr)
+    data = json.loads(r.stdout)
+    return data["overall"]["rmse"], data["overall"]["relmse"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--lancer", required=True)
+    ap.add_argument("--peer", required=True)
+    ap.add_argument("--scenes-dir", required=True)
+    ap.add_argument("--reference", action="append", default=[], help="SCENE=REF.exr")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--markdown", required=True)
+    ap.add_argument("--repeats", type=int, default=3)
+    a = ap.parse_args()
+    refs = dict(r.split("=", 1) for r in a.reference)
+    os.makedirs(a.out, exist_ok=True)
+
+    # Mitsuba: scene loaded once, each spp rendered --repeats times (first = cold, includes the JIT)
+    subprocess.run([sys.executable, os.path.join(a.peer, "bench.py"), "--out", a.out, "--variant", "llvm_ad_rgb",
+                    "--integrators", "whitted", "--scenes", *[SCENES[s] for s in refs],
+                    "--spp", *[str(s) for s in SPP], "--repeats", str(a.repeats + 1)], check=True)
+    rows = []
+    with open(os.path.join(a.out, "timings_llvm_ad_rgb.csv")) as f:
+        for r in csv.DictReader(f):
+            scene = next(k for k, v in SCENES.items() if v == r["scene"])
+            rmse, relmse = compare(a.lancer, r["exr"], refs[scene])
+            rows.append((scene, "Mitsuba 3.9 LLVM, whitted", int(r["spp"]), float(r["warm_s"]), rmse, relmse))
+
+    # lancer, right after, same scenes and sample counts; best of the repeats like the peer's warm_s
+    for scene, ref in refs.items():
+        out_csv = os.path.join(a.out, "lancer_%s.csv" % scene)
+        subprocess.run([a.lancer, "bench", os.path.join(a.scenes_dir, scene + ".json"), "--spp", ",".join(map(str, SPP)),
+                        "--repeat", str(a.repeats), "--reference", ref, "--csv", out_csv, "--markdown", os.devnull], check=True)
+        with open(out_csv) as f:
+            for r in csv.DictReader(f):
+                rows.append((scene, "lancer", int(r["spp"]), float(r["seconds_min"]), float(r["rmse"]), float(r["relmse"])))
+
+    md = ["| scene | renderer | spp | seconds (best of %d) | RMSE | relMSE |" % a.repeats, "| --- | --- | ---: | ---: | ---: | ---: |"]
+    for scene, who, spp, t, rmse, relmse in sorted(rows, key=lambda r: (r[0], r[1], r[2])):
+        md.append("| %s | %s | %d | %.3f | %.4g | %.4g |" % (scene, who, spp, t, rmse, relmse))
+    md.append("")
+    # equal-error comparison: the time lancer needs for the error Mitsuba reaches at 16 spp
+    md.append("| scene | Mitsuba 16 spp: seconds, RMSE | lancer: spp and seconds at an RMSE no higher | speed-up at equal or lower error |")
+    md.append("| --- | ---: | ---: | ---: |")
+    for scene in refs:
+        mi = [r for r in rows if r[0] == scene and r[1] != "lancer" and r[2] == 16]
+        la = sorted([r for r in rows if r[0] == scene and r[1] == "lancer"], key=lambda r: r[2])
+        if not mi:
+            continue
+        m = mi[0]
+        best = next((r for r in la if r[4] <= m[4]), None)
+        if best:
+            md.append("| %s | %.3f s, %.4g | %d spp, %.3f s (RMSE %.4g) | %.1f× |" % (scene, m[3], m[4], best[2], best[3], best[4], m[3] / best[3]))
+        else:
+            md.append("| %s | %.3f s, %.4g | not reached | – |" % (scene, m[3], m[4]))
+    with open(a.markdown, "w") as f:
+        f.write("\n".join(md) + "\n")
+
+
+if __name__ == "__main__":
+    main()
