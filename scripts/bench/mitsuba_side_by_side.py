@@ -15,6 +15,7 @@ import sys
 
 SCENES = {"cornell": "cornell-whitted", "cornell-area": "cornell-area"}  # lancer scene -> peer scene name
 SPP = [1, 4, 16, 64]  # squares: Mitsuba's stratified sampler wants them
+LANCER_SPP = [1, 2, 4, 8, 16, 32, 64]  # lancer takes any count: finer steps for the equal-error times
 
 
 def compare(lancer, test, ref):
@@ -23,6 +24,19 @@ def compare(lancer, test, ref):
         sys.exit("lancer compare failed: " + r.stderr)
     data = json.loads(r.stdout)
     return data["overall"]["rmse"], data["overall"]["relmse"]
+
+
+def time_at_error(rows, k, target):
+    """(seconds, spp) where lancer's error k crosses target, log-log interpolated; None if never."""
+    import math
+    for a, b in zip(rows, rows[1:]):
+        if a[k] >= target >= b[k] and a[k] > b[k]:
+            f = (math.log(a[k]) - math.log(target)) / (math.log(a[k]) - math.log(b[k]))
+            return (math.exp(math.log(a[3]) + f * (math.log(b[3]) - math.log(a[3]))),
+                    math.exp(math.log(a[2]) + f * (math.log(b[2]) - math.log(a[2]))))
+    if rows and rows[0][k] <= target:
+        return (rows[0][3], rows[0][2])  # the fewest samples measured already reach it (an upper bound)
+    return None
 
 
 def main():
@@ -52,7 +66,7 @@ def main():
     # lancer, right after, same scenes and sample counts; best of the repeats like the peer's warm_s
     for scene, ref in refs.items():
         out_csv = os.path.join(a.out, "lancer_%s.csv" % scene)
-        subprocess.run([a.lancer, "bench", os.path.join(a.scenes_dir, scene + ".json"), "--spp", ",".join(map(str, SPP)),
+        subprocess.run([a.lancer, "bench", os.path.join(a.scenes_dir, scene + ".json"), "--spp", ",".join(map(str, LANCER_SPP)),
                         "--repeat", str(a.repeats), "--reference", ref, "--csv", out_csv, "--markdown", os.devnull], check=True)
         with open(out_csv) as f:
             for r in csv.DictReader(f):
@@ -62,20 +76,22 @@ def main():
     for scene, who, spp, t, rmse, relmse in sorted(rows, key=lambda r: (r[0], r[1], r[2])):
         md.append("| %s | %s | %d | %.3f | %.4g | %.4g |" % (scene, who, spp, t, rmse, relmse))
     md.append("")
-    # equal-error comparison: the time lancer needs for the error Mitsuba reaches at 16 spp
-    md.append("| scene | Mitsuba 16 spp: seconds, RMSE | lancer: spp and seconds at an RMSE no higher | speed-up at equal or lower error |")
-    md.append("| --- | ---: | ---: | ---: |")
+    # equal-error comparison: the time lancer needs for the error Mitsuba reaches at 16 spp,
+    # interpolated in log-log between lancer's measured sample counts
+    md.append("| scene | metric | Mitsuba 16 spp: seconds, error | lancer: seconds at that error (spp) | Mitsuba time / lancer time |")
+    md.append("| --- | --- | ---: | ---: | ---: |")
     for scene in refs:
         mi = [r for r in rows if r[0] == scene and r[1] != "lancer" and r[2] == 16]
         la = sorted([r for r in rows if r[0] == scene and r[1] == "lancer"], key=lambda r: r[2])
         if not mi:
             continue
         m = mi[0]
-        best = next((r for r in la if r[4] <= m[4]), None)
-        if best:
-            md.append("| %s | %.3f s, %.4g | %d spp, %.3f s (RMSE %.4g) | %.1f× |" % (scene, m[3], m[4], best[2], best[3], best[4], m[3] / best[3]))
-        else:
-            md.append("| %s | %.3f s, %.4g | not reached | – |" % (scene, m[3], m[4]))
+        for name, k in (("RMSE", 4), ("relMSE", 5)):
+            t = time_at_error(la, k, m[k])
+            if t is None:
+                md.append("| %s | %s | %.3f s, %.4g | not reached | – |" % (scene, name, m[3], m[k]))
+            else:
+                md.append("| %s | %s | %.3f s, %.4g | %.3f s (%.1f spp) | %.2f× |" % (scene, name, m[3], m[k], t[0], t[1], m[3] / t[0]))
     with open(a.markdown, "w") as f:
         f.write("\n".join(md) + "\n")
 

@@ -383,8 +383,9 @@ Rgb WhittedIntegrator::direct_light(const SurfaceInteraction& si, float lobe_cou
         const uint32_t dk = k == 0 ? dim : sampler.next_dimension();
         Rgb light(0.0f);
         for (uint32_t j = 0; j < n; ++j) {
-          light += emitter_light(si, emitters[k], 1.0f, sampler.get_1d_at(dim_pick, j, n), dk, j, n, lobe_count, sampler,
-                                 counts, terms);
+          // the pick dimension chooses a triangle of a mesh light; other shapes do not draw it
+          const float u_pick = emitters[k].kind == EmitterKind::Triangles ? sampler.get_1d_at(dim_pick, j, n) : 0.5f;
+          light += emitter_light(si, emitters[k], 1.0f, u_pick, dk, j, n, lobe_count, sampler, counts, terms);
         }
         sum += light / float(n);
       }
