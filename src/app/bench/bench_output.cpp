@@ -109,6 +109,19 @@ std::string trace_markdown(const std::vector<TraceRow>& rows) {
                        r.replay_mrays() > 0.0 ? r.render_mrays() / r.replay_mrays() : 0.0, c1, c16, c1 > 0.0 ? c16 / c1 : 0.0,
                        s1, s16, s1 > 0.0 ? s16 / s1 : 0.0);
   }
+  // thread speed-up: the same scene and BVH measured with 1 thread and with more
+  std::string speedup;
+  for (const TraceRow& one : rows) {
+    if (one.threads != 1) continue;
+    for (const TraceRow& many : rows) {
+      if (many.scene != one.scene || many.accel != one.accel || many.threads <= 1 || many.render.median <= 0.0) continue;
+      speedup += fmt::format("| {} | {:.3f} | {} | {:.3f} | {:.2f}× |\n", one.scene, one.render.median, many.threads,
+                             many.render.median, one.render.median / many.render.median);
+    }
+  }
+  if (!speedup.empty()) {
+    out += "\n| scene | render s, 1 thread | threads | render s | speed-up |\n| --- | ---: | ---: | ---: | ---: |\n" + speedup;
+  }
   return out;
 }
 
