@@ -25,11 +25,12 @@ SphericalRectangle::SphericalRectangle(const Vec3& s, const Vec3& ex, const Vec3
   y1 = y0 + ey_length;
   y0sq = y0 * y0;
   y1sq = y1 * y1;
-  const Vec3 v00(x0, y0, z0), v01(x0, y1, z0), v10(x1, y0, z0), v11(x1, y1, z0);
-  const Vec3 n0 = glm::normalize(glm::cross(v00, v10));
-  const Vec3 n1 = glm::normalize(glm::cross(v10, v11));
-  const Vec3 n2 = glm::normalize(glm::cross(v11, v01));
-  const Vec3 n3 = glm::normalize(glm::cross(v01, v00));
+  // the inner normals of the four great-circle edges, in closed form for an axis-aligned
+  // rectangle (Urena et al. 2013, section 3.1)
+  const Vec3 n0 = Vec3(0.0f, z0, -y0) / std::sqrt(z0sq + y0sq);
+  const Vec3 n1 = Vec3(-z0, 0.0f, x1) / std::sqrt(z0sq + x1 * x1);
+  const Vec3 n2 = Vec3(0.0f, -z0, y1) / std::sqrt(z0sq + y1sq);
+  const Vec3 n3 = Vec3(z0, 0.0f, -x0) / std::sqrt(z0sq + x0 * x0);
   const float g0 = std::acos(std::clamp(-glm::dot(n0, n1), -1.0f, 1.0f));
   const float g1 = std::acos(std::clamp(-glm::dot(n1, n2), -1.0f, 1.0f));
   const float g2 = std::acos(std::clamp(-glm::dot(n2, n3), -1.0f, 1.0f));

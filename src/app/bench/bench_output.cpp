@@ -83,8 +83,8 @@ std::string bench_markdown(const std::vector<SceneBench>& scenes, double target,
         continue;
       }
       std::string t = fmt::format("{:.3f} s", fit.time_to_target);
-      if (fit.upper_bound) t = "≤ " + t + " (fastest run)";
-      if (fit.extrapolated) t = fit.time_to_target > 0.0 ? "≈ " + t + " (extrapolated)" : "not reached";
+      if (fit.upper_bound) t = fmt::format("≤ {} (fastest run)", t);
+      if (fit.extrapolated) t = fit.time_to_target > 0.0 ? fmt::format("≈ {} (extrapolated)", t) : "not reached";
       out += fmt::format("| {} | {:.2f} | {} |\n", strategy.label(), fit.slope, t);
     }
     out += "\n";
