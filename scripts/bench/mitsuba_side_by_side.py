@@ -63,35 +63,41 @@ def main():
             rmse, relmse = compare(a.lancer, r["exr"], refs[scene])
             rows.append((scene, "Mitsuba 3.9 LLVM, whitted", int(r["spp"]), float(r["warm_s"]), rmse, relmse))
 
-    # lancer, right after, same scenes and sample counts; best of the repeats like the peer's warm_s
+    # lancer, right after, same scenes and sample counts; best of the repeats like the peer's warm_s;
+    # its default strategy and its fastest one on the area light (see the error-against-time tables)
+    variants = [("lancer", []), ("lancer --sampler sobol --light-sampling area", ["--sampler", "sobol", "--light-sampling", "area"])]
     for scene, ref in refs.items():
-        out_csv = os.path.join(a.out, "lancer_%s.csv" % scene)
-        subprocess.run([a.lancer, "bench", os.path.join(a.scenes_dir, scene + ".json"), "--spp", ",".join(map(str, LANCER_SPP)),
-                        "--repeat", str(a.repeats), "--reference", ref, "--csv", out_csv, "--markdown", os.devnull], check=True)
-        with open(out_csv) as f:
-            for r in csv.DictReader(f):
-                rows.append((scene, "lancer", int(r["spp"]), float(r["seconds_min"]), float(r["rmse"]), float(r["relmse"])))
+        for k, (who, extra) in enumerate(variants):
+            out_csv = os.path.join(a.out, "lancer_%s_%d.csv" % (scene, k))
+            subprocess.run([a.lancer, "bench", os.path.join(a.scenes_dir, scene + ".json"), "--spp", ",".join(map(str, LANCER_SPP)),
+                            "--repeat", str(a.repeats), "--reference", ref, "--csv", out_csv, "--markdown", os.devnull, *extra],
+                           check=True)
+            with open(out_csv) as f:
+                for r in csv.DictReader(f):
+                    rows.append((scene, who, int(r["spp"]), float(r["seconds_min"]), float(r["rmse"]), float(r["relmse"])))
 
     md = ["| scene | renderer | spp | seconds (best of %d) | RMSE | relMSE |" % a.repeats, "| --- | --- | ---: | ---: | ---: | ---: |"]
-    for scene, who, spp, t, rmse, relmse in sorted(rows, key=lambda r: (r[0], r[1], r[2])):
+    for scene, who, spp, t, rmse, relmse in sorted(rows, key=lambda r: (r[0], not r[1].startswith("Mitsuba"), r[1], r[2])):
         md.append("| %s | %s | %d | %.3f | %.4g | %.4g |" % (scene, who, spp, t, rmse, relmse))
     md.append("")
     # equal-error comparison: the time lancer needs for the error Mitsuba reaches at 16 spp,
     # interpolated in log-log between lancer's measured sample counts
-    md.append("| scene | metric | Mitsuba 16 spp: seconds, error | lancer: seconds at that error (spp) | Mitsuba time / lancer time |")
-    md.append("| --- | --- | ---: | ---: | ---: |")
+    md.append("| scene | lancer | metric | Mitsuba 16 spp: seconds, error | lancer: seconds at that error (spp) | Mitsuba time / lancer time |")
+    md.append("| --- | --- | --- | ---: | ---: | ---: |")
     for scene in refs:
-        mi = [r for r in rows if r[0] == scene and r[1] != "lancer" and r[2] == 16]
-        la = sorted([r for r in rows if r[0] == scene and r[1] == "lancer"], key=lambda r: r[2])
+        mi = [r for r in rows if r[0] == scene and r[1].startswith("Mitsuba") and r[2] == 16]
         if not mi:
             continue
         m = mi[0]
-        for name, k in (("RMSE", 4), ("relMSE", 5)):
-            t = time_at_error(la, k, m[k])
-            if t is None:
-                md.append("| %s | %s | %.3f s, %.4g | not reached | – |" % (scene, name, m[3], m[k]))
-            else:
-                md.append("| %s | %s | %.3f s, %.4g | %.3f s (%.1f spp) | %.2f× |" % (scene, name, m[3], m[k], t[0], t[1], m[3] / t[0]))
+        for who, _ in variants:
+            la = sorted([r for r in rows if r[0] == scene and r[1] == who], key=lambda r: r[2])
+            for name, k in (("RMSE", 4), ("relMSE", 5)):
+                t = time_at_error(la, k, m[k])
+                if t is None:
+                    md.append("| %s | %s | %s | %.3f s, %.4g | not reached | – |" % (scene, who, name, m[3], m[k]))
+                else:
+                    md.append("| %s | %s | %s | %.3f s, %.4g | %.3f s (%.1f spp) | %.2f× |"
+                              % (scene, who, name, m[3], m[k], t[0], t[1], m[3] / t[0]))
     with open(a.markdown, "w") as f:
         f.write("\n".join(md) + "\n")
 

@@ -94,12 +94,33 @@ uint32_t nested_uniform_scramble(uint32_t x, uint32_t seed) {
   return reverse_bits(laine_karras_permutation(reverse_bits(x), seed));
 }
 
-// the second Sobol dimension (primitive polynomial x + 1); the first is the bit reversal
-uint32_t sobol_dimension_1(uint32_t i) {
-  uint32_t r = 0;
-  for (uint32_t v = 1U << 31; i; i >>= 1, v ^= v >> 1)
-    if (i & 1U) r ^= v;
-  return r;
+// the second Sobol dimension (primitive polynomial x + 1); the first is the bit reversal. The
+// map is linear over GF(2): bit k of i contributes direction number v_k, so four tables of the
+// XORs of each byte's direction numbers give it in four lookups (the scrambled index has all 32
+// bits set, where a bit loop takes 32 steps).
+struct SobolDimension1Tables {
+  uint32_t byte[4][256];
+  SobolDimension1Tables() {
+    uint32_t v[32];
+    v[0] = 1U << 31;
+    for (int k = 1; k < 32; ++k) v[k] = v[k - 1] ^ (v[k - 1] >> 1);
+    for (int j = 0; j < 4; ++j) {
+      for (uint32_t b = 0; b < 256; ++b) {
+        uint32_t r = 0;
+        for (int k = 0; k < 8; ++k)
+          if (b & (1U << k)) r ^= v[8 * j + k];
+        byte[j][b] = reverse_bits(r);  // stored bit-reversed: what the scramble takes
+      }
+    }
+  }
+};
+
+const SobolDimension1Tables sobol_tables;
+
+/// reverse_bits(sobol_dimension_1(i)) (bit reversal is linear too, so the tables hold it).
+uint32_t sobol_dimension_1_reversed(uint32_t i) {
+  const auto& t = sobol_tables.byte;
+  return t[0][i & 255U] ^ t[1][(i >> 8) & 255U] ^ t[2][(i >> 16) & 255U] ^ t[3][i >> 24];
 }
 
 constexpr float to_unit(uint32_t x) { return float(x >> 8) * 0x1p-24f; }
@@ -107,9 +128,11 @@ constexpr float to_unit(uint32_t x) { return float(x >> 8) * 0x1p-24f; }
 }  // namespace
 
 Vec2 sobol_owen_2d(uint32_t index, uint32_t seed) {
+  // nested_uniform_scramble(x, s) = reverse(LK(reverse(x), s)); the reversals that cancel are left out:
+  // x = scramble(reverse(index)), y = scramble(sobol_dimension_1(index)) for the shuffled index
   index = nested_uniform_scramble(index, seed);
-  const uint32_t x = nested_uniform_scramble(reverse_bits(index), hash_combine(seed, 0));
-  const uint32_t y = nested_uniform_scramble(sobol_dimension_1(index), hash_combine(seed, 1));
+  const uint32_t x = reverse_bits(laine_karras_permutation(index, hash_combine(seed, 0)));
+  const uint32_t y = reverse_bits(laine_karras_permutation(sobol_dimension_1_reversed(index), hash_combine(seed, 1)));
   return Vec2(to_unit(x), to_unit(y));
 }
 
