@@ -337,31 +337,49 @@ void EmbreeAccel::commit() {
 
 size_t EmbreeAccel::memory_bytes() const { return size_t(std::max<int64_t>(0, m_impl->bytes.load())); }
 double EmbreeAccel::build_seconds() const { return m_impl->build_seconds; }
-const void* EmbreeAccel::native_scene() const { return m_impl->scene; }
 
 void set_thread_ray_recorder(RayRecorder* recorder) { t_recorder = recorder; }
 RayRecorder* thread_ray_recorder() { return t_recorder; }
 
-bool EmbreeAccel::intersect(const Ray& ray, RawHit& hit) const {
-  if (t_recorder) {
-    t_recorder->rays.push_back({ray, false, t_recorder->next_is_camera});
-    t_recorder->next_is_camera = false;
+namespace {
+
+void fill_ray(RTCRay& r, const Ray& ray, float tnear) {
+  r.org_x = ray.o.x, r.org_y = ray.o.y, r.org_z = ray.o.z;
+  r.tnear = tnear;
+  r.dir_x = ray.d.x, r.dir_y = ray.d.y, r.dir_z = ray.d.z;
+  r.time = ray.time;
+  r.tfar = ray.tmax;
+  r.mask = ~0u;
+  r.id = 0;
+  r.flags = 0;
+}
+
+/// Lanes [0, n) of a packet from rays; the others are invalid (copies of ray 0).
+void fill_ray16(RTCRay16& r, int* valid, const Ray* rays, int n, bool shadow) {
+  for (int i = 0; i < 16; ++i) {
+    valid[i] = i < n ? -1 : 0;
+    const Ray& ray = rays[i < n ? i : 0];
+    r.org_x[i] = ray.o.x, r.org_y[i] = ray.o.y, r.org_z[i] = ray.o.z;
+    r.tnear[i] = shadow ? 0.0f : ray.tmin;
+    r.dir_x[i] = ray.d.x, r.dir_y[i] = ray.d.y, r.dir_z[i] = ray.d.z;
+    r.time[i] = ray.time;
+    r.tfar[i] = ray.tmax;
+    r.mask[i] = ~0u;
+    r.id[i] = unsigned(i);
+    r.flags[i] = 0;
   }
+}
+
+constexpr float blocked_tfar = -std::numeric_limits<float>::infinity();  // what rtcOccluded* leaves in tfar
+
+}  // namespace
+
+bool EmbreeAccel::intersect(const Ray& ray, RawHit& hit) const {
+  if (t_recorder) t_recorder->rays.push_back({ray, false, false});
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
-  rh.ray.org_x = ray.o.x;
-  rh.ray.org_y = ray.o.y;
-  rh.ray.org_z = ray.o.z;
-  rh.ray.tnear = ray.tmin;
-  rh.ray.dir_x = ray.d.x;
-  rh.ray.dir_y = ray.d.y;
-  rh.ray.dir_z = ray.d.z;
-  rh.ray.time = ray.time;
-  rh.ray.tfar = ray.tmax;
-  rh.ray.mask = ~0u;
-  rh.ray.id = 0;
-  rh.ray.flags = 0;
+  fill_ray(rh.ray, ray, ray.tmin);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(m_impl->scene, &context, &rh);
@@ -380,17 +398,8 @@ void EmbreeAccel::intersect16(const Ray* rays, int n, RawHit* hits, bool* hit) c
   }
   alignas(64) int valid[16];
   alignas(64) RTCRayHit16 rh;
+  fill_ray16(rh.ray, valid, rays, n, false);
   for (int i = 0; i < 16; ++i) {
-    valid[i] = i < n ? -1 : 0;
-    const Ray& r = rays[i < n ? i : 0];
-    rh.ray.org_x[i] = r.o.x, rh.ray.org_y[i] = r.o.y, rh.ray.org_z[i] = r.o.z;
-    rh.ray.tnear[i] = r.tmin;
-    rh.ray.dir_x[i] = r.d.x, rh.ray.dir_y[i] = r.d.y, rh.ray.dir_z[i] = r.d.z;
-    rh.ray.time[i] = r.time;
-    rh.ray.tfar[i] = r.tmax;
-    rh.ray.mask[i] = ~0u;
-    rh.ray.id[i] = unsigned(i);
-    rh.ray.flags[i] = 0;
     rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
   }
@@ -414,20 +423,23 @@ bool EmbreeAccel::occluded(const Ray& ray) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay r;
-  r.org_x = ray.o.x;
-  r.org_y = ray.o.y;
-  r.org_z = ray.o.z;
-  r.tnear = 0.0f;
-  r.dir_x = ray.d.x;
-  r.dir_y = ray.d.y;
-  r.dir_z = ray.d.z;
-  r.time = ray.time;
-  r.tfar = ray.tmax;
-  r.mask = ~0u;
-  r.id = 0;
-  r.flags = 0;
+  fill_ray(r, ray, 0.0f);
   rtcOccluded1(m_impl->scene, &context, &r);
-  return r.tfar == -std::numeric_limits<float>::infinity();
+  return r.tfar == blocked_tfar;
+}
+
+void EmbreeAccel::occluded16(const Ray* rays, int n, bool* blocked) const {
+  if (t_recorder) {
+    for (int i = 0; i < n; ++i) t_recorder->rays.push_back({rays[i], true, false});
+  }
+  alignas(64) int valid[16];
+  alignas(64) RTCRay16 r;
+  fill_ray16(r, valid, rays, n, true);
+  // no RTC_INTERSECT_CONTEXT_FLAG_COHERENT: with it Embree 3.13.5 never returns on the knot scene
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcOccluded16(valid, m_impl->scene, &context, &r);
+  for (int i = 0; i < n; ++i) blocked[i] = r.tfar[i] == blocked_tfar;
 }
 
 }  // namespace lancer

@@ -142,7 +142,6 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
             if (++queued == 16) flush();
             continue;
           }
-          if (options.record_rays) state.recorder.next_is_camera = true;
           accumulate(sx, sy, px, py, inside, state.integrator.li(ray, sampler, state.counts, state.stack));
         }
       }

@@ -93,13 +93,13 @@ class EmbreeAccel {
   bool occluded(const Ray& ray) const;
   /// Closest hits of n <= 16 coherent rays in one rtcIntersect16 packet; hit[i] says which hit.
   void intersect16(const Ray* rays, int n, RawHit* hits, bool* hit) const;
+  /// Occlusion of n <= 16 shadow rays in one rtcOccluded16 packet.
+  void occluded16(const Ray* rays, int n, bool* blocked) const;
 
   /// Bytes Embree holds now (BVHs and geometry copies), from its memory monitor.
   size_t memory_bytes() const;
   /// Seconds spent in Embree's BVH builds (prototypes as they are added, the top level in commit).
   double build_seconds() const;
-  /// The RTCScene, for the ray replay of `lancer bench --trace-only` (src/accel/ray_replay.cpp).
-  const void* native_scene() const;
 
  private:
   struct Impl;

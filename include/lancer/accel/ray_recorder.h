@@ -13,13 +13,12 @@ namespace lancer {
 struct RecordedRay {
   Ray ray;
   bool shadow = false;   // rtcOccluded1 (true) or rtcIntersect1 (false)
-  bool camera = false;   // the closest-hit query of a camera ray (packet candidates)
+  bool camera = false;   // a camera ray's closest-hit query (traced in a 16-ray packet: the renderer's default)
 };
 
 /// Rays in the order one thread traced them (tiles keep their coherence).
 struct RayRecorder {
   std::vector<RecordedRay> rays;
-  bool next_is_camera = false;  // set by the renderer before a camera ray's query
 };
 
 /// The calling thread's recorder (nullptr = not recording, the default): EmbreeAccel appends

@@ -167,7 +167,8 @@ std::vector<TraceRow> trace_scene(const BenchArgs& a, const std::string& path) {
     for (int threads : a.threads) {
       LoadedScene loaded = load(a, path, parse_accel(accel_text), threads);
       Scene& scene = loaded.scene;
-      const Strategy st = strategies(a, scene).front();
+      Strategy st = strategies(a, scene).front();  // the first sampler and light strategy
+      st.threads = threads;
       TraceRow row;
       row.scene = fs::path(path).stem().string();
       row.accel = accel_text;
@@ -179,7 +180,7 @@ std::vector<TraceRow> trace_scene(const BenchArgs& a, const std::string& path) {
       std::vector<double> times, times_single;
       RayCounts counts;
       for (int k = 0; k < a.repeat; ++k) {
-        RenderOptions o = options_for(scene, {st.sampler, st.light_sampling, threads}, spp);
+        RenderOptions o = options_for(scene, st, spp);
         const RenderOutput out = render_image(scene, o);
         times.push_back(out.seconds);
         counts = out.counts;
@@ -189,9 +190,8 @@ std::vector<TraceRow> trace_scene(const BenchArgs& a, const std::string& path) {
       row.render = summarize(times);
       row.render_single = summarize(times_single);
       row.rays = counts.total();
-      RenderOptions record = options_for(scene, {st.sampler, st.light_sampling, threads}, spp);
+      RenderOptions record = options_for(scene, st, spp);
       record.record_rays = true;
-      record.camera_packets = false;  // the replay decides how to group them
       const RenderOutput recorded = render_image(scene, record);
       const EmbreeAccel& accel = scene.accel();
       uint64_t replayed = 0;
