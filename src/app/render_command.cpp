@@ -5,6 +5,7 @@
 #include "app/limits.h"
 #include "app/progress_bar.h"
 #include "lancer/core/error.h"
+#include "lancer/core/hash.h"
 #include "lancer/core/version.h"
 #include "lancer/io/image_reader.h"
 #include "lancer/io/image_writer.h"
@@ -18,6 +19,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <memory>
 #include <optional>
 
@@ -73,10 +75,9 @@ std::string as_text(const MetadataValue& v) {
 /// FNV-1a of a file's bytes, so pieces of a split render can be checked to come from one scene.
 std::string file_hash(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  uint64_t h = 1469598103934665603ULL;
-  char c;
-  while (in.get(c)) h = (h ^ uint64_t(uint8_t(c))) * 1099511628211ULL;
-  return fmt::format("{:016x}", h);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return fmt::format("{:016x}", fnv1a_64(bytes.str()));
 }
 
 /// out.%04d.exr -> out.0007.exr

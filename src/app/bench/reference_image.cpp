@@ -2,6 +2,7 @@
 #include "app/bench/reference_image.h"
 
 #include "lancer/core/error.h"
+#include "lancer/core/hash.h"
 #include "lancer/core/version.h"
 #include "lancer/io/image_reader.h"
 #include "lancer/io/image_writer.h"
@@ -19,11 +20,6 @@
 namespace lancer::app {
 namespace fs = std::filesystem;
 namespace {
-
-uint64_t fnv1a(const std::string& bytes, uint64_t h = 1469598103934665603ULL) {
-  for (char c : bytes) h = (h ^ uint64_t(uint8_t(c))) * 1099511628211ULL;
-  return h;
-}
 
 std::string read_all(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -97,7 +93,7 @@ BenchReference bench_reference(Scene& scene, const ReferenceRequest& req) {
                                            rs.height, rs.max_depth, req.spp, rs.light_samples, rs.glossy_samples, version_string());
   const std::string stem = fs::path(req.scene_path).stem().string();
   const std::string dir = req.cache_dir.empty() ? default_cache_dir() : req.cache_dir;
-  const std::string path = fmt::format("{}/{}-{:016x}.exr", dir, stem, fnv1a(key_text));
+  const std::string path = fmt::format("{}/{}-{:016x}.exr", dir, stem, fnv1a_64(key_text));
   ref.description = fmt::format("{} spp stratified render, cached as `{}`", req.spp, fs::path(path).filename().string());
   ref.path = path;
   if (!req.refresh && fs::exists(path)) {
