@@ -85,6 +85,17 @@ Crossing cross(const Scene& scene, const MediumStack& before, uint32_t id, bool 
   return c;
 }
 
+/// The normals of an interface turned to the side wo arrives from, and the media crossing it.
+struct InterfaceSide {
+  Vec3 ng, ns;
+  Crossing crossing;
+};
+
+InterfaceSide interface_side(const Scene& scene, const PendingRay& in, const SurfaceInteraction& si, const Vec3& wo, bool thin) {
+  const bool entering = glm::dot(si.ng, wo) > 0.0f;
+  return {entering ? si.ng : -si.ng, entering ? si.ns : -si.ns, cross(scene, in.media, si.material, entering, thin)};
+}
+
 /// A shading frame around ns, or around ng when wo is below ns (bumped normals).
 ggx::Frame lobe_frame(const Vec3& n_side, const Vec3& g_side, const Vec3& wo) {
   return ggx::Frame(glm::dot(n_side, wo) > 1e-4f ? n_side : g_side);
@@ -422,16 +433,15 @@ Rgb WhittedIntegrator::direct_light(const SurfaceInteraction& si, float lobe_cou
 
 void WhittedIntegrator::scatter_interface(const PendingRay& in, const SurfaceInteraction& si, const Vec3& wo,
                                           const InterfaceWeights& w, std::vector<PendingRay>& stack) const {
-  const bool entering = glm::dot(si.ng, wo) > 0.0f;
-  const Vec3 ng = entering ? si.ng : -si.ng;  // on the side of wo
-  const Vec3 ns = entering ? si.ns : -si.ns;
-  const Crossing x = cross(m_scene, in.media, si.material, entering, w.thin);
-  if (!x.real) {
-    push(stack, in, in.type, spawn_ray(si, -wo, m_options.offset), in.weight, x.after, 0);
+  const InterfaceSide side = interface_side(m_scene, in, si, wo, w.thin);
+  if (!side.crossing.real) {
+    // a crossing that changes no medium: the ray goes on unbent, using no bounce
+    push(stack, in, in.type, spawn_ray(si, -wo, m_options.offset), in.weight, side.crossing.after, 0);
     return;
   }
-  const MediumStack& inside = x.after;
-  const float eta_i = x.eta_i, eta_t = x.eta_t;
+  const Vec3 &ng = side.ng, &ns = side.ns;
+  const MediumStack& inside = side.crossing.after;
+  const float eta_i = side.crossing.eta_i, eta_t = side.crossing.eta_t;
   // with an interpolated normal the incident direction may be below ns: use ng then
   const Vec3 n = glm::dot(ns, wo) > 0.0f ? ns : ng;
   const float cos_i = glm::dot(n, wo);
@@ -461,16 +471,15 @@ void WhittedIntegrator::scatter_interface(const PendingRay& in, const SurfaceInt
 void WhittedIntegrator::scatter_rough_interface(const PendingRay& in, const SurfaceInteraction& si, const Vec3& wo,
                                                 const InterfaceWeights& w, float alpha, Sampler& sampler,
                                                 std::vector<PendingRay>& stack) const {
-  const bool entering = glm::dot(si.ng, wo) > 0.0f;
-  const Vec3 ng = entering ? si.ng : -si.ng;
-  const Vec3 ns = entering ? si.ns : -si.ns;
-  const Crossing x = cross(m_scene, in.media, si.material, entering, w.thin);
-  if (!x.real) {
-    push(stack, in, in.type, spawn_ray(si, -wo, m_options.offset), in.weight, x.after, 0);
+  const InterfaceSide side = interface_side(m_scene, in, si, wo, w.thin);
+  if (!side.crossing.real) {
+    // a crossing that changes no medium: the ray goes on unbent, using no bounce
+    push(stack, in, in.type, spawn_ray(si, -wo, m_options.offset), in.weight, side.crossing.after, 0);
     return;
   }
-  const MediumStack& inside = x.after;
-  const float eta_i = x.eta_i, eta_t = x.eta_t;
+  const Vec3 &ng = side.ng, &ns = side.ns;
+  const MediumStack& inside = side.crossing.after;
+  const float eta_i = side.crossing.eta_i, eta_t = side.crossing.eta_t;
   const ggx::Frame frame = lobe_frame(ns, ng, wo);
   const Vec3 wo_l = frame.to_local(wo);
   if (wo_l.z <= 0.0f) return;
