@@ -2,11 +2,11 @@
 // light sampling, film accumulation. Run: build/release/bench/lancer_micro_bench
 #include "lancer/core/hash.h"
 #include "lancer/render/film.h"
-#include "lancer/render/gltf_brdf.h"
-#include "lancer/render/microfacet.h"
+#include "lancer/bsdf/bsdf.h"
+#include "lancer/bsdf/microfacet.h"
+#include "lancer/light/light.h"
 #include "lancer/render/sampler.h"
 #include "lancer/scene/camera.h"
-#include "lancer/scene/emitter.h"
 
 #include <benchmark/benchmark.h>
 
@@ -42,16 +42,16 @@ void sampler_2d(benchmark::State& state) {
 BENCHMARK(sampler_2d)->DenseRange(0, 3);
 
 void gltf_brdf_eval(benchmark::State& state) {
-  Material m;
-  m.kind = MaterialKind::Pbr;
-  m.metallic = 0.3f;
-  m.roughness = 0.4f;
-  const PbrPoint p = resolve_pbr(m, {}, Vec2(0.0f));
-  const Vec3 n(0, 0, 1), wo = glm::normalize(Vec3(0.3f, 0.1f, 1.0f));
+  GltfPbrBsdf p;
+  p.base_color = Rgb(0.8f);
+  p.metallic = 0.3f;
+  p.alpha = 0.16f;
+  const Bsdf b = p;
+  const Vec3 wo = glm::normalize(Vec3(0.3f, 0.1f, 1.0f));
   uint32_t i = 0;
   for (auto _ : state) {
     const Vec3 wi = glm::normalize(Vec3(unit_float(hash_u32(i)) - 0.5f, unit_float(hash_u32(i + 1)) - 0.5f, 1.0f));
-    benchmark::DoNotOptimize(gltf_brdf_cos(p, n, wo, wi));
+    benchmark::DoNotOptimize(eval(b, wo, wi));
     ++i;
   }
   state.SetItemsProcessed(state.iterations());
@@ -71,20 +71,19 @@ void ggx_sample(benchmark::State& state) {
 BENCHMARK(ggx_sample);
 
 void light_sample(benchmark::State& state) {
-  Emitter e;
-  e.kind = EmitterKind::Rectangle;
-  e.corner = Vec3(-0.25f, 1.98f, -0.25f);
-  e.edge_u = Vec3(0.5f, 0, 0);
-  e.edge_v = Vec3(0, 0, 0.5f);
-  e.radiance = Rgb(24.0f);
-  prepare_emitter(e);
+  RectangleLight r;
+  r.corner = Vec3(-0.25f, 1.98f, -0.25f);
+  r.edge_u = Vec3(0.5f, 0, 0);
+  r.edge_v = Vec3(0, 0, 0.5f);
+  r.emission.radiance = Rgb(24.0f);
+  prepare(r);
+  const RenderLight e = r;
   const LightSampling strategy = state.range(0) ? LightSampling::SolidAngle : LightSampling::Area;
   const std::vector<Texture> none;
   uint32_t i = 0;
   for (auto _ : state) {
-    EmitterSample s;
-    benchmark::DoNotOptimize(sample_emitter(e, none, Vec3(0.1f, 0.0f, 0.2f), Vec2(unit_float(hash_u32(i)), unit_float(hash_u32(i + 3))),
-                                            0.5f, strategy, s));
+    benchmark::DoNotOptimize(sample_light(e, none, Vec3(0.1f, 0.0f, 0.2f), Vec2(unit_float(hash_u32(i)), unit_float(hash_u32(i + 3))),
+                                          0.5f, strategy));
     ++i;
   }
   state.SetLabel(light_sampling_name(strategy));

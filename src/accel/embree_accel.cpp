@@ -47,9 +47,9 @@ uint32_t float_bits(float f) {
   return u;
 }
 
-// rejects hits the mesh's alpha test does not accept
-void alpha_filter(const RTCFilterFunctionNArguments* args) {
-  const auto* test = static_cast<const AlphaTest*>(args->geometryUserPtr);
+// rejects hits the mesh's filter does not accept
+void hit_filter(const RTCFilterFunctionNArguments* args) {
+  const auto* test = static_cast<const HitFilter*>(args->geometryUserPtr);
   const unsigned n = args->N;
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] != -1) continue;
@@ -59,7 +59,8 @@ void alpha_filter(const RTCFilterFunctionNArguments* args) {
     h = hash_combine(h, float_bits(RTCRayN_dir_x(args->ray, n, i)));
     h = hash_combine(h, float_bits(RTCRayN_dir_y(args->ray, n, i)));
     const uint32_t prim = RTCHitN_primID(args->hit, n, i);
-    if (!test->accept(test->user, prim, RTCHitN_u(args->hit, n, i), RTCHitN_v(args->hit, n, i), hash_combine(h, prim))) {
+    const Vec3 dir(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i));
+    if (!test->accept(test->user, prim, RTCHitN_u(args->hit, n, i), RTCHitN_v(args->hit, n, i), dir, hash_combine(h, prim))) {
       args->valid[i] = 0;
     }
   }
@@ -112,10 +113,10 @@ struct EmbreeAccel::Impl {
     rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.indices, 0,
                                3 * sizeof(uint32_t), mesh.triangle_count);
     rtcSetGeometryBuildQuality(g, to_rtc(options.quality));
-    if (mesh.alpha) {
-      rtcSetGeometryUserData(g, const_cast<AlphaTest*>(mesh.alpha));
-      rtcSetGeometryIntersectFilterFunction(g, alpha_filter);
-      rtcSetGeometryOccludedFilterFunction(g, alpha_filter);
+    if (mesh.filter) {
+      rtcSetGeometryUserData(g, const_cast<HitFilter*>(mesh.filter));
+      rtcSetGeometryIntersectFilterFunction(g, hit_filter);
+      rtcSetGeometryOccludedFilterFunction(g, hit_filter);
     }
     rtcCommitGeometry(g);
     return g;

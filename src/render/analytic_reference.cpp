@@ -1,4 +1,5 @@
-// Analytic references: Lambert's polygon irradiance and point lights on one diffuse plane.
+// Analytic references: Lambert's polygon irradiance and point lights on one diffuse plane, from
+// the scene's description (world space), so a light the renderer dropped still shows.
 #include "lancer/render/analytic_reference.h"
 
 #include <tbb/parallel_for.h>
@@ -8,6 +9,16 @@
 #include <cmath>
 
 namespace lancer {
+namespace {
+
+/// A one-sided quad light as described: world-space corners in polygon order, front normal.
+struct QuadLight {
+  DVec3 p[4];
+  DVec3 front{0.0};
+  DVec3 radiance{0.0};
+};
+
+}  // namespace
 
 double polygon_irradiance(const DVec3* vertices, int count, const DVec3& x, const DVec3& n, double radiance) {
   // E = L/2 sum_i beta_i (n . g_i): beta_i the angle edge i subtends, g_i its plane's unit normal
@@ -41,10 +52,26 @@ std::optional<Image> analytic_reference(const Scene& scene, std::string& why_not
     }
   }
   if (receivers != 1) return why_not = "the scene has " + std::to_string(receivers) + " non-emitting shapes (one plane only)", std::nullopt;
-  for (const Emitter& e : scene.emitters()) {
-    if (e.kind != EmitterKind::Rectangle || e.two_sided || e.texture >= 0) return why_not = "an area light is not a plain one-sided rectangle", std::nullopt;
+  // the lights as the scene describes them (world space), not as the renderer classified them
+  std::vector<QuadLight> quads;
+  for (const Shape& s : scene.shapes) {
+    const Material& m = scene.materials[s.material];
+    if (!m.emits()) continue;
+    if (s.kind != GeometryKind::Mesh || !s.motion.empty() || m.back_face == BackFace::Shade || m.emission_texture >= 0) {
+      return why_not = "an area light is not a plain one-sided quad", std::nullopt;
+    }
+    const TriangleMesh& mesh = scene.meshes[s.geometry];
+    if (mesh.positions.size() != 4 || mesh.indices != std::vector<uint32_t>{0, 1, 2, 0, 2, 3}) {
+      return why_not = "an area light is not a plain one-sided quad", std::nullopt;
+    }
+    QuadLight q;
+    const DMat4 w = s.world_at(scene.render.shutter_open);
+    for (int i = 0; i < 4; ++i) q.p[i] = DVec3(w * glm::dvec4(DVec3(mesh.positions[size_t(i)]), 1.0));
+    q.front = glm::cross(q.p[1] - q.p[0], q.p[3] - q.p[0]) * (glm::determinant(glm::dmat3(w)) < 0.0 ? -1.0 : 1.0);
+    q.radiance = DVec3(m.emission);
+    quads.push_back(q);
   }
-  for (const RenderLight& l : scene.render_lights()) {
+  for (const Light& l : scene.lights) {
     if (l.kind != LightKind::Point || l.range > 0.0f) return why_not = "a delta light is not an unlimited point light", std::nullopt;
   }
 
@@ -77,19 +104,17 @@ std::optional<Image> analytic_reference(const Scene& scene, std::string& why_not
             if (m.back_face != BackFace::Shade) continue;
             n = -n;
           }
-          const DVec3 p(si.p);
+          const DVec3 p = DVec3(si.p) + scene.render_origin();  // world space
           DVec3 e(0.0);
-          for (const Emitter& em : scene.emitters()) {
-            const DVec3 c(em.corner), u(em.edge_u), v(em.edge_v);
-            const DVec3 poly[4] = {c, c + u, c + u + v, c + v};
-            for (const DVec3& q : poly) {
-              if (glm::dot(q - p, n) <= 0.0) ok = false;  // the light crosses the horizon
+          for (const QuadLight& q : quads) {
+            for (const DVec3& v : q.p) {
+              if (glm::dot(v - p, n) <= 0.0) ok = false;  // the light crosses the horizon
             }
-            if (glm::dot(p - c, DVec3(em.normal)) <= 0.0) continue;  // behind the light
-            for (int k = 0; k < 3; ++k) e[k] += polygon_irradiance(poly, 4, p, n, double(em.radiance[k]));
+            if (glm::dot(p - q.p[0], q.front) <= 0.0) continue;  // behind the light
+            for (int k = 0; k < 3; ++k) e[k] += polygon_irradiance(q.p, 4, p, n, q.radiance[k]);
           }
-          for (const RenderLight& l : scene.render_lights()) {
-            const DVec3 d = DVec3(l.position) - p;
+          for (const Light& l : scene.lights) {
+            const DVec3 d = l.position - p;
             const double dist2 = glm::dot(d, d), cos_theta = glm::dot(n, d) / std::sqrt(dist2);
             if (cos_theta > 0.0) e += DVec3(l.intensity) * (cos_theta / dist2);
           }

@@ -31,24 +31,6 @@ float PixelFilter::eval_1d(float d) const {
   return 0.0f;
 }
 
-bool parse_filter_kind(const std::string& name, FilterKind& kind) {
-  if (name == "box") kind = FilterKind::Box;
-  else if (name == "tent") kind = FilterKind::Tent;
-  else if (name == "gaussian") kind = FilterKind::Gaussian;
-  else if (name == "mitchell") kind = FilterKind::Mitchell;
-  else return false;
-  return true;
-}
-
-const char* filter_name(FilterKind kind) {
-  switch (kind) {
-    case FilterKind::Tent: return "tent";
-    case FilterKind::Gaussian: return "gaussian";
-    case FilterKind::Mitchell: return "mitchell";
-    default: return "box";
-  }
-}
-
 float default_filter_radius(FilterKind kind) {
   switch (kind) {
     case FilterKind::Tent: return 1.0f;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace lancer {
 namespace {
@@ -39,6 +40,13 @@ uint32_t permute(uint32_t i, uint32_t l, uint32_t p) {
     i ^= i >> 5;
   } while (i >= l);
   return (i + p) % l;
+}
+
+/// A rank-1 lattice generator for n points: the integer nearest n (sqrt(5) - 1) / 2 that is coprime to n.
+uint32_t lattice_generator(uint32_t n) {
+  uint32_t g = std::max(1U, uint32_t(std::lround(double(n) * 0.6180339887498949)));
+  while (std::gcd(g, n) != 1) ++g;
+  return g;
 }
 
 float rand_float(uint32_t i, uint32_t p) {
@@ -136,24 +144,6 @@ Vec2 sobol_owen_2d(uint32_t index, uint32_t seed) {
   return Vec2(to_unit(x), to_unit(y));
 }
 
-bool parse_sampler_kind(const std::string& name, SamplerKind& kind) {
-  if (name == "regular") kind = SamplerKind::Regular;
-  else if (name == "stratified") kind = SamplerKind::Stratified;
-  else if (name == "independent") kind = SamplerKind::Independent;
-  else if (name == "sobol") kind = SamplerKind::Sobol;
-  else return false;
-  return true;
-}
-
-const char* sampler_name(SamplerKind kind) {
-  switch (kind) {
-    case SamplerKind::Regular: return "regular";
-    case SamplerKind::Independent: return "independent";
-    case SamplerKind::Sobol: return "sobol";
-    default: return "stratified";
-  }
-}
-
 void Sampler::start(int px, int py, int sample_index) {
   m_pixel_hash = hash_combine(hash_combine(hash_u32(m_seed), uint32_t(px)), uint32_t(py));
   m_sample = uint32_t(sample_index);
@@ -177,12 +167,16 @@ Vec2 Sampler::get_2d_at(uint32_t dimension, uint32_t sub, uint32_t count) const 
   const uint32_t n = m_spp * count, i = m_sample * count + sub;
   switch (m_kind) {
     case SamplerKind::Regular: {
-      // cell centres of an m x k grid, m*k >= n; cells visited in a per-pixel shuffled order
-      const uint32_t m = std::max(1U, uint32_t(std::ceil(std::sqrt(float(n)))));
-      const uint32_t k = (n + m - 1) / m;
+      // cell centres of an m x m grid when n is a square; otherwise of a rank-1 lattice
+      // ((c + 1/2) / n, ((c g mod n) + 1/2) / n) with g near n / golden ratio and coprime to n:
+      // every row and column of the n x n grid holds one point, so the points' mean is the cell's
+      // centre for any n (an m x k grid with m k > n leaves cells empty); cells are visited in a
+      // per-pixel shuffled order
       const uint32_t c = permute(i, n, pattern);
-      const uint32_t column = c % m, row = c / m;  // the cell's grid coordinates
-      return Vec2((float(column) + 0.5f) / float(m), (float(row) + 0.5f) / float(k));
+      const uint32_t m = uint32_t(std::lround(std::sqrt(double(n))));
+      if (m * m == n) return Vec2((float(c % m) + 0.5f) / float(m), (float(c / m) + 0.5f) / float(m));
+      const uint32_t g = lattice_generator(n);
+      return Vec2((float(c) + 0.5f) / float(n), (float(uint32_t((uint64_t(c) * g) % n)) + 0.5f) / float(n));
     }
     case SamplerKind::Stratified: return cmj_2d(i, n, pattern);
     case SamplerKind::Sobol: return sobol_owen_2d(i, pattern);

@@ -41,25 +41,28 @@ struct CompiledObject {
 /// The transform of a moving instance at ray time t in [0, 1], interpolated as Embree does.
 Mat4 motion_transform(const std::vector<InstanceStep>& steps, float t);
 
-/// What an alpha-tested mesh's filter needs: its uvs and its material's coverage.
-struct AlphaCoverage {
+/// What a mesh's hit filter needs: its uvs and normals, its material's coverage, whether its
+/// back faces are culled.
+struct SurfaceFilter {
   const CompiledMesh* mesh = nullptr;
   const Material* material = nullptr;
   const Texture* texture = nullptr;  // base colour texture (alpha channel), may be null
-  AlphaTest test;
+  bool alpha = false;                // MASK or BLEND coverage
+  bool cull_back = false;            // invisible from behind, to every kind of ray
+  HitFilter filter;
 };
 
 struct Scene::Compiled {
   DVec3 origin{0.0};
   std::deque<CompiledMesh> meshes;   // stable addresses (Embree shares the buffers)
-  std::deque<AlphaCoverage> alpha;
+  std::deque<SurfaceFilter> filters;
   std::deque<AccelSphere> spheres;  // stable addresses (Embree callbacks read them)
   std::deque<AccelDisk> disks;
-  std::vector<Emitter> emitters;
-  std::vector<float> emitter_cdf;
-  std::vector<int32_t> emitter_of_object;  // -1 for objects that do not emit
+  std::vector<RenderLight> lights;        // delta lights, then area lights
+  std::vector<uint32_t> area_lights;      // indices into lights
+  std::vector<float> area_light_cdf;      // cumulative power of area_lights, normalised
+  std::vector<int32_t> light_of_object;   // index into lights, -1 for objects that are not lights
   std::vector<CompiledObject> objects;
-  std::vector<RenderLight> lights;
   CameraRays camera;
   bool motion = false;
   MediumStack camera_media;

@@ -68,11 +68,13 @@ CompiledMesh baked_mesh(const TriangleMesh& mesh, const DMat4& m, bool vertex_mo
   }
   out.uvs = mesh.uvs;
   const glm::dmat3 lin(m);
+  // a mirroring transform flips the bitangent sign: B' = M B = sign(det M) w cross(N', T')
+  const float handedness = glm::determinant(lin) < 0.0 ? -1.0f : 1.0f;
   out.tangents.reserve(mesh.tangents.size());
   for (const Vec4& t : mesh.tangents) {
     const DVec3 tt = lin * DVec3(Vec3(t));
     const double len = glm::length(tt);
-    out.tangents.emplace_back(len > 0.0 ? Vec3(tt / len) : Vec3(0.0f), t.w);
+    out.tangents.emplace_back(len > 0.0 ? Vec3(tt / len) : Vec3(0.0f), handedness * t.w);
   }
   out.indices = mesh.indices;
   if (glm::determinant(glm::dmat3(m)) < 0.0) {
@@ -81,8 +83,8 @@ CompiledMesh baked_mesh(const TriangleMesh& mesh, const DMat4& m, bool vertex_mo
   return out;
 }
 
-AccelMesh accel_view(const CompiledMesh& m, const AlphaTest* alpha) {
-  AccelMesh a{m.positions.data(), m.vertex_count(), m.indices.data(), m.indices.size() / 3, alpha, {}};
+AccelMesh accel_view(const CompiledMesh& m, const HitFilter* filter) {
+  AccelMesh a{m.positions.data(), m.vertex_count(), m.indices.data(), m.indices.size() / 3, filter, {}};
   for (const auto& step : m.motion_steps) a.motion_steps.push_back(step.data());
   return a;
 }
@@ -110,17 +112,36 @@ void set_motion(CompiledObject& object, std::vector<InstanceStep> steps) {
   object.placement.normal_from_object = glm::transpose(glm::inverse(Mat3(object.placement.render_from_object)));
 }
 
-/// Alpha coverage at a hit: MASK keeps alpha >= cutoff, BLEND keeps a hash-chosen fraction alpha.
-bool accept_alpha(const void* user, uint32_t prim, float u, float v, uint32_t ray_hash) {
-  const auto& a = *static_cast<const AlphaCoverage*>(user);
-  float alpha = a.material->alpha;
-  if (a.texture && !a.mesh->uvs.empty()) {
-    const uint32_t* idx = &a.mesh->indices[3 * size_t(prim)];
-    const Vec2 uv = (1.0f - u - v) * a.mesh->uvs[idx[0]] + u * a.mesh->uvs[idx[1]] + v * a.mesh->uvs[idx[2]];
-    alpha *= eval_texture(*a.texture, uv).a;
+/// Whether a hit counts: a culled back face does not (front = the side of the vertex normals,
+/// else of the winding, as Scene::interaction decides it); MASK keeps alpha >= cutoff, BLEND a
+/// hash-chosen fraction alpha.
+bool accept_hit(const void* user, uint32_t prim, float u, float v, const Vec3& dir, uint32_t ray_hash) {
+  const auto& f = *static_cast<const SurfaceFilter*>(user);
+  const uint32_t* idx = &f.mesh->indices[3 * size_t(prim)];
+  if (f.cull_back) {
+    const std::vector<Vec3>& p = f.mesh->positions;
+    Vec3 front = glm::cross(p[idx[1]] - p[idx[0]], p[idx[2]] - p[idx[0]]);
+    if (!f.mesh->normals.empty()) {
+      const Vec3 ns = (1.0f - u - v) * f.mesh->normals[idx[0]] + u * f.mesh->normals[idx[1]] + v * f.mesh->normals[idx[2]];
+      if (glm::dot(ns, front) < 0.0f) front = -front;
+    }
+    if (glm::dot(dir, front) > 0.0f) return false;
   }
-  if (a.material->alpha_mode == AlphaMode::Mask) return alpha >= a.material->alpha_cutoff;
+  if (!f.alpha) return true;
+  float alpha = f.material->alpha;
+  if (f.texture && !f.mesh->uvs.empty()) {
+    const Vec2 uv = (1.0f - u - v) * f.mesh->uvs[idx[0]] + u * f.mesh->uvs[idx[1]] + v * f.mesh->uvs[idx[2]];
+    alpha *= eval_texture(*f.texture, uv).a;
+  }
+  if (f.material->alpha_mode == AlphaMode::Mask) return alpha >= f.material->alpha_cutoff;
   return unit_float(ray_hash) < alpha;
+}
+
+/// Filters hits on a material's back faces when it culls them (glTF doubleSided false on a
+/// surface that lets no light through).
+bool culls_back_faces(const Material& m) {
+  const bool transmissive = m.kind == MaterialKind::Dielectric || (m.kind == MaterialKind::Pbr && m.transmission > 0.0f);
+  return m.back_face == BackFace::Cull && !transmissive;
 }
 
 void set_instance_transform(CompiledObject& object, const DMat4& render_from_object) {
@@ -220,17 +241,23 @@ void Scene::commit(const AccelOptions& options) {
     if (shape.kind == GeometryKind::Mesh) ++uses[shape.geometry];
     else ++sphere_count;
   }
-  // prototypes per (mesh, alpha-tested material or -1): coverage belongs to the geometry
+  // prototypes per (mesh, filtered material or -1): coverage and culling belong to the geometry
   std::map<std::pair<uint32_t, int>, std::pair<uint32_t, uint32_t>> prototypes;  // -> (accel prototype, compiled mesh)
-  auto alpha_test = [&](const CompiledMesh& mesh, uint32_t material) -> const AlphaTest* {
+  auto filtered = [&](uint32_t material) {
     const Material& mat = materials[material];
-    if (mat.alpha_mode == AlphaMode::Opaque) return nullptr;
-    AlphaCoverage& a = c->alpha.emplace_back();
-    a.mesh = &mesh;
-    a.material = &mat;
-    a.texture = mat.albedo_texture >= 0 ? &textures[size_t(mat.albedo_texture)] : nullptr;
-    a.test = {accept_alpha, &a};
-    return &a.test;
+    return mat.alpha_mode != AlphaMode::Opaque || culls_back_faces(mat);
+  };
+  auto hit_filter = [&](const CompiledMesh& mesh, uint32_t material) -> const HitFilter* {
+    if (!filtered(material)) return nullptr;
+    const Material& mat = materials[material];
+    SurfaceFilter& f = c->filters.emplace_back();
+    f.mesh = &mesh;
+    f.material = &mat;
+    f.texture = mat.albedo_texture >= 0 ? &textures[size_t(mat.albedo_texture)] : nullptr;
+    f.alpha = mat.alpha_mode != AlphaMode::Opaque;
+    f.cull_back = culls_back_faces(mat);
+    f.filter = {accept_hit, &f};
+    return &f.filter;
   };
 
   for (const Shape& shape : shapes) {
@@ -253,7 +280,7 @@ void Scene::commit(const AccelOptions& options) {
         const TriangleMesh& mesh = meshes[shape.geometry];
         const bool vertex_motion = shutter && mesh.motion_positions.size() >= 2;
         c->meshes.push_back(object_space_mesh(mesh, vertex_motion));
-        prototype = c->accel.add_mesh_prototype(accel_view(c->meshes.back(), alpha_test(c->meshes.back(), shape.material)));
+        prototype = c->accel.add_mesh_prototype(accel_view(c->meshes.back(), hit_filter(c->meshes.back(), shape.material)));
       } else if (shape.kind == GeometryKind::Sphere) {
         const Sphere& sphere = spheres[shape.geometry];
         c->spheres.push_back({Vec3(sphere.center), float(sphere.radius)});
@@ -275,15 +302,15 @@ void Scene::commit(const AccelOptions& options) {
       if (uses[shape.geometry] == 1) {
         object.geometry = uint32_t(c->meshes.size());
         c->meshes.push_back(baked_mesh(mesh, m, vertex_motion));
-        c->accel.add_mesh(id, accel_view(c->meshes.back(), alpha_test(c->meshes.back(), shape.material)));
+        c->accel.add_mesh(id, accel_view(c->meshes.back(), hit_filter(c->meshes.back(), shape.material)));
       } else {
-        const int alpha_key = materials[shape.material].alpha_mode == AlphaMode::Opaque ? -1 : int(shape.material);
-        auto it = prototypes.find({shape.geometry, alpha_key});
+        const int filter_key = filtered(shape.material) ? int(shape.material) : -1;
+        auto it = prototypes.find({shape.geometry, filter_key});
         if (it == prototypes.end()) {
           const uint32_t compiled = uint32_t(c->meshes.size());
           c->meshes.push_back(object_space_mesh(mesh, vertex_motion));
-          const AccelMesh view = accel_view(c->meshes.back(), alpha_test(c->meshes.back(), shape.material));
-          it = prototypes.emplace(std::make_pair(shape.geometry, alpha_key),
+          const AccelMesh view = accel_view(c->meshes.back(), hit_filter(c->meshes.back(), shape.material));
+          it = prototypes.emplace(std::make_pair(shape.geometry, filter_key),
                                   std::make_pair(c->accel.add_mesh_prototype(view), compiled)).first;
         }
         object.geometry = it->second.second;
@@ -327,19 +354,7 @@ void Scene::commit(const AccelOptions& options) {
     c->objects.push_back(object);
   }
   c->accel.commit();
-  build_emitters(*c, render_from_world);
-
-  for (const Light& light : lights) {
-    RenderLight r;
-    r.kind = light.kind;
-    r.position = Vec3(light.position - c->origin);
-    r.direction = Vec3(glm::normalize(light.direction));
-    r.intensity = light.intensity;
-    r.cos_inner = light.cos_inner;
-    r.cos_outer = light.cos_outer;
-    r.range = light.range;
-    c->lights.push_back(r);
-  }
+  build_lights(*c);
   c->camera = CameraRays(camera, render.width, render.height, render.shutter_open, render.shutter_close, c->origin);
   if (far_camera) {
     const double radius = 0.5 * glm::length(bounds.hi - bounds.lo);
@@ -372,80 +387,12 @@ void Scene::find_camera_media() {
 
 const MediumStack& Scene::camera_media() const { return m_compiled->camera_media; }
 
-void Scene::build_emitters(Compiled& c, const DMat4& render_from_world) const {
-  c.emitter_of_object.assign(shapes.size(), -1);
-  for (uint32_t id = 0; id < shapes.size(); ++id) {
-    const Shape& shape = shapes[id];
-    const Material& mat = materials[shape.material];
-    if (!mat.emits()) continue;
-    const CompiledObject& object = c.objects[id];
-    Emitter e;
-    e.radiance = mat.emission;
-    e.texture = mat.emission_texture;
-    e.two_sided = mat.back_face == BackFace::Shade;
-    e.object = id;
-    if (!object.motion.empty() || (shape.kind == GeometryKind::Mesh && !c.meshes[object.geometry].motion_steps.empty())) {
-      warn_once("emitter-moving", "a moving emissive shape is visible but not sampled as a light");
-      continue;
-    }
-    if (shape.kind != GeometryKind::Mesh && object.instanced) {
-      warn_once("emitter-ellipsoid", "an emissive sphere or disk under a non-uniform scale is visible but not sampled as a light");
-      continue;
-    }
-    if (shape.kind == GeometryKind::Sphere) {
-      e.kind = EmitterKind::Sphere;
-      e.center = c.spheres[object.geometry].center;
-      e.radius = c.spheres[object.geometry].radius;
-    } else if (shape.kind == GeometryKind::Disk) {
-      e.kind = EmitterKind::Disk;
-      e.center = c.disks[object.geometry].center;
-      e.normal = c.disks[object.geometry].normal;
-      e.radius = c.disks[object.geometry].radius;
-    } else {
-      const TriangleMesh& mesh = meshes[shape.geometry];
-      const DMat4 m = render_from_world * shape.world_at(render.shutter_open);
-      const bool mirrored = glm::determinant(glm::dmat3(m)) < 0.0;
-      auto at = [&](uint32_t i) { return DVec3(m * glm::dvec4(DVec3(mesh.positions[i]), 1.0)); };
-      const bool quad = mesh.positions.size() == 4 && mesh.indices == std::vector<uint32_t>{0, 1, 2, 0, 2, 3};
-      if (quad) {
-        const DVec3 p0 = at(0), eu = at(1) - p0, ev = at(3) - p0;
-        const bool parallelogram = glm::length(at(2) - (at(1) + ev)) <= 1e-9 * (glm::length(eu) + glm::length(ev));
-        if (parallelogram && std::abs(glm::dot(eu, ev)) <= 1e-6 * glm::length(eu) * glm::length(ev)) {
-          e.kind = EmitterKind::Rectangle;
-          e.corner = Vec3(p0);
-          e.edge_u = Vec3(mirrored ? ev : eu);
-          e.edge_v = Vec3(mirrored ? eu : ev);
-        }
-      }
-      if (e.kind != EmitterKind::Rectangle || !quad) {
-        e.kind = EmitterKind::Triangles;
-        for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-          uint32_t a = mesh.indices[i], b = mesh.indices[i + 1], cc = mesh.indices[i + 2];
-          if (mirrored) std::swap(b, cc);
-          EmitterTriangle t{Vec3(at(a)), Vec3(at(b)), Vec3(at(cc))};
-          if (!mesh.uvs.empty()) t.uv0 = mesh.uvs[a], t.uv1 = mesh.uvs[b], t.uv2 = mesh.uvs[cc];
-          e.triangles.push_back(t);  // zero-area ones too: triangle i = primitive i (never picked)
-        }
-      }
-    }
-    prepare_emitter(e);
-    if (e.area > 0.0f && e.power > 0.0f) {
-      c.emitter_of_object[id] = int32_t(c.emitters.size());
-      c.emitters.push_back(std::move(e));
-    }
-  }
-  double total = 0.0;
-  for (const Emitter& e : c.emitters) total += e.power;
-  double run = 0.0;
-  for (const Emitter& e : c.emitters) c.emitter_cdf.push_back(float((run += e.power) / total));
-}
-
 DVec3 Scene::render_origin() const { return m_compiled->origin; }
 bool Scene::has_motion() const { return m_compiled->motion; }
 const std::vector<RenderLight>& Scene::render_lights() const { return m_compiled->lights; }
-const std::vector<Emitter>& Scene::emitters() const { return m_compiled->emitters; }
-const std::vector<float>& Scene::emitter_power_cdf() const { return m_compiled->emitter_cdf; }
-int32_t Scene::emitter_of_object(uint32_t object) const { return m_compiled->emitter_of_object[object]; }
+const std::vector<uint32_t>& Scene::area_lights() const { return m_compiled->area_lights; }
+const std::vector<float>& Scene::area_light_power_cdf() const { return m_compiled->area_light_cdf; }
+int32_t Scene::light_of_object(uint32_t object) const { return m_compiled->light_of_object[object]; }
 const CameraRays& Scene::camera_rays() const { return m_compiled->camera; }
 bool Scene::occluded(const Ray& ray) const { return m_compiled->accel.occluded(ray); }
 

@@ -37,7 +37,9 @@ void triangle_point(const CompiledMesh& mesh, uint32_t prim, float u, float v, f
   if (!mesh.normals.empty()) {
     const Vec3 n = b0 * mesh.normals[i0] + u * mesh.normals[i1] + v * mesh.normals[i2];
     si.ns = normalize_or(n, si.ng);
-    if (glm::dot(si.ns, si.ng) < 0.0f) si.ns = -si.ns;  // bad input normals: keep ns on ng's side
+    // the front is the side of the vertex normals, whatever the winding (pbrt-v4 and Mitsuba 3
+    // decide it so): a mesh whose winding disagrees with its normals is not inside out
+    if (glm::dot(si.ns, si.ng) < 0.0f) si.ng = -si.ng;
     // Hanika, "Hacking the Shadow Terminator" (Ray Tracing Gems II, 2021): lift p onto the
     // tangent planes of the vertex normals it lies below, blended by the barycentrics
     Vec3 lift(0.0f);
@@ -66,9 +68,7 @@ void sphere_point(const AccelSphere& s, const Vec3& p_approx, bool needs_uv, Sur
   si.ng = n;
   si.ns = n;
   si.p_shadow = si.p;
-  if (!needs_uv) return;
-  const float phi = std::atan2(n.z, n.x);
-  si.uv = Vec2(0.5f + phi * (0.5f * inv_pi), std::acos(glm::clamp(n.y, -1.0f, 1.0f)) * inv_pi);
+  if (needs_uv) si.uv = sphere_uv(n);
 }
 
 /// Point on a disk, projected onto its plane.
@@ -83,8 +83,7 @@ void disk_point(const AccelDisk& d, const Vec3& p_approx, bool needs_uv, Surface
   if (!needs_uv) return;
   Vec3 t, b;
   orthonormal_basis(d.normal, t, b);
-  const float phi = std::atan2(glm::dot(in_plane, b), glm::dot(in_plane, t));
-  si.uv = Vec2(glm::length(in_plane) / d.radius, phi < 0.0f ? phi * (0.5f * inv_pi) + 1.0f : phi * (0.5f * inv_pi));
+  si.uv = disk_uv(in_plane, t, b, d.radius);
 }
 
 /// Moves an object-space interaction to render space, growing the error bound (pbrt-v3 2.8.5).
@@ -98,7 +97,11 @@ void to_render_space(const Placement& o, SurfaceInteraction& si) {
   si.p_shadow = Vec3(m * Vec4(si.p_shadow, 1.0f));
   si.ng = normalize_or(o.normal_from_object * si.ng, si.ng);
   si.ns = normalize_or(o.normal_from_object * si.ns, si.ng);
-  if (si.tangent.w != 0.0f) si.tangent = Vec4(Mat3(m) * Vec3(si.tangent), si.tangent.w);
+  // a mirroring placement flips the bitangent: B' = M B = sign(det M) w cross(N', T')
+  if (si.tangent.w != 0.0f) {
+    const Mat3 lin(m);
+    si.tangent = Vec4(lin * Vec3(si.tangent), glm::determinant(lin) < 0.0f ? -si.tangent.w : si.tangent.w);
+  }
 }
 
 }  // namespace

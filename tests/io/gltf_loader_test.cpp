@@ -2,6 +2,7 @@
 #include "lancer/core/error.h"
 #include "lancer/core/log.h"
 #include "lancer/io/gltf_loader.h"
+#include "lancer/light/light.h"
 #include "lancer/io/scene_json.h"
 #include "lancer/render/renderer.h"
 #include "support/gltf_fixture.h"
@@ -168,20 +169,14 @@ TEST(GltfLights, PunctualLightsFollowNodesAndTheSpotFormula) {
   EXPECT_FLOAT_EQ(spot.cos_inner, std::cos(0.2f));
   EXPECT_FLOAT_EQ(spot.range, 10.0f);
   // irradiance at a point 0.35 rad off axis, 2 below the light
-  RenderLight r;
-  r.kind = spot.kind;
-  r.position = Vec3(spot.position);
-  r.direction = Vec3(spot.direction);
-  r.intensity = spot.intensity;
-  r.cos_inner = spot.cos_inner;
-  r.cos_outer = spot.cos_outer;
-  r.range = spot.range;
+  const SpotLight r{Vec3(spot.position), Vec3(spot.direction), spot.intensity, spot.cos_inner, spot.cos_outer, spot.range};
   const float angle = 0.35f, d = 2.0f / std::cos(angle);
   const Vec3 p(2.0f * std::tan(angle), 1.0f, 0.0f);
   const float scale = 1.0f / std::max(0.001f, std::cos(0.2f) - std::cos(0.5f));
   const float falloff = std::pow(std::clamp((std::cos(angle) - std::cos(0.5f)) * scale, 0.0f, 1.0f), 2.0f);
-  const float window = std::pow(std::clamp(1.0f - std::pow(d / 10.0f, 4.0f), 0.0f, 1.0f), 2.0f);
-  EXPECT_NEAR(sample_light(r, p).irradiance.r, 8.0f * falloff * window / (d * d), 1e-5f);
+  // KHR_lights_punctual's recommended range window: clamp(1 - (d / range)^4, 0, 1) / d^2
+  const float window = std::clamp(1.0f - std::pow(d / 10.0f, 4.0f), 0.0f, 1.0f);
+  EXPECT_NEAR(sample(r, p).radiance.r, 8.0f * falloff * window / (d * d), 1e-5f);
   EXPECT_EQ(s.lights[1].kind, LightKind::Directional);
 }
 

@@ -70,7 +70,7 @@ Scene glossy_plane_under_light() {
 
 TEST(Glossy, MisIsUnbiasedAgainstLobeSamplingOnly) {
   Scene s = glossy_plane_under_light();
-  ASSERT_EQ(s.emitters().size(), 1u);
+  ASSERT_EQ(s.area_lights().size(), 1u);
   RenderOptions mis = render_options_for(s.render);
   s.render.spp = 256;
   mis = render_options_for(s.render);

@@ -36,6 +36,27 @@ TEST(Sampler, DeterministicInPixelSampleAndSeed) {
   }
 }
 
+TEST(Sampler, RegularPatternIsCentredAndStratifiedForAnySampleCount) {
+  // bug J: for spp that is not a square the regular grid left cells empty (spp 3: centroid
+  // (5/12, 5/12)); every count must give cell centres whose mean is the pixel centre
+  for (int spp : {1, 2, 3, 4, 5, 6, 7, 8, 9, 12, 16, 17}) {
+    for (uint32_t count : {1u, 3u}) {
+      Sampler s(SamplerKind::Regular, spp, 1);
+      const uint32_t n = uint32_t(spp) * count;
+      double mx = 0.0, my = 0.0;
+      for (int i = 0; i < spp; ++i) {
+        s.start(2, 3, i);
+        for (uint32_t j = 0; j < count; ++j) {
+          const Vec2 p = s.get_2d_at(Sampler::first_free_dimension, j, count);
+          mx += p.x, my += p.y;
+        }
+      }
+      EXPECT_NEAR(mx / n, 0.5, 1e-6) << spp << " x " << count;
+      EXPECT_NEAR(my / n, 0.5, 1e-6) << spp << " x " << count;
+    }
+  }
+}
+
 TEST(Sampler, StratifiedAndSobolFillEveryStratum) {
   for (SamplerKind k : {SamplerKind::Regular, SamplerKind::Stratified, SamplerKind::Sobol}) {
     // 16 samples: one per cell of a 4 x 4 grid, in every dimension pair

@@ -2,7 +2,7 @@
 // mirrors, and deep recursion between two facing mirrors.
 #include "lancer/render/renderer.h"
 #include "lancer/render/whitted_integrator.h"
-#include "support/lambert_polygon.h"
+#include "support/irradiance.h"
 #include "support/test_scenes.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -130,7 +130,7 @@ TEST(WhittedIntegrator, RectangleLightOverDiffusePlaneMatchesLambertFormula) {
   const DVec3 target(0.9, 0.0, 0.1);
   const Vec3 p0(-0.5f, 0.8f, -0.25f), p1(0.5f, 0.8f, -0.25f), p2(0.5f, 0.8f, 0.25f), p3(-0.5f, 0.8f, 0.25f);
   const std::vector<DVec3> poly = {DVec3(p0), DVec3(p1), DVec3(p2), DVec3(p3)};
-  const double expected = 0.6 / M_PI * test::lambert_polygon_irradiance(poly, target, DVec3(0, 1, 0), 4.0);
+  const double expected = 0.6 / M_PI * test::polygon_irradiance_quadrature(poly, DVec3(0, -1, 0), target, DVec3(0, 1, 0), 4.0);
   for (LightSampling strategy : {LightSampling::Area, LightSampling::SolidAngle}) {
     Scene scene = test::plane_with_point_light(0.6f, 0.0f, DVec3(0, 5, 0), DVec3(target.x, 3.0, target.z));
     scene.lights.clear();
@@ -150,8 +150,8 @@ TEST(WhittedIntegrator, RectangleLightOverDiffusePlaneMatchesLambertFormula) {
     scene.render.light_samples = 64;
     scene.render.light_sampling = strategy;
     scene.commit();
-    ASSERT_EQ(scene.emitters().size(), 1u);
-    EXPECT_EQ(scene.emitters()[0].kind, EmitterKind::Rectangle);
+    ASSERT_EQ(scene.area_lights().size(), 1u);
+    EXPECT_TRUE(std::holds_alternative<RectangleLight>(scene.render_lights()[scene.area_lights()[0]]));
     const RenderOutput out = render_image(scene, render_options_for(scene.render));
     for (int y = 0; y < 2; ++y)
       for (int x = 0; x < 2; ++x) EXPECT_NEAR(out.film.pixel(x, y).g / expected, 1.0, 0.005) << light_sampling_name(strategy);
@@ -177,15 +177,15 @@ TEST(WhittedIntegrator, ManyLightsArePickedByPowerWithABoundedShadowRayCount) {
     s.geometry = uint32_t(scene.meshes.size() - 1);
     s.material = uint32_t(scene.materials.size() - 1);
     scene.shapes.push_back(s);
-    expected += 0.5 / M_PI * test::lambert_polygon_irradiance({DVec3(p0), DVec3(p1), DVec3(p2), DVec3(p3)}, target,
-                                                              DVec3(0, 1, 0), 1.0 + double(i % 5));
+    expected += 0.5 / M_PI * test::polygon_irradiance_quadrature({DVec3(p0), DVec3(p1), DVec3(p2), DVec3(p3)}, DVec3(0, -1, 0),
+                                                                 target, DVec3(0, 1, 0), 1.0 + double(i % 5), 60);
   }
   scene.camera.fov_y_degrees = 0.001f;
   scene.render.width = scene.render.height = 1;
   scene.render.spp = 1024;
   scene.render.light_samples = 16;
   scene.commit();
-  ASSERT_EQ(scene.emitters().size(), 24u);
+  ASSERT_EQ(scene.area_lights().size(), 24u);
   const RenderOutput out = render_image(scene, render_options_for(scene.render));
   EXPECT_EQ(out.counts.shadow, 1024u * 16u);  // 16 per shading point, not 16 per light
   EXPECT_NEAR(out.film.pixel(0, 0).g / expected, 1.0, 0.01);

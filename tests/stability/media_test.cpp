@@ -1,6 +1,6 @@
 // Hard cases 2 to 5: thin glass and foil, the critical angle and grazing incidence, energy
 // conservation in a white furnace, nested and touching media.
-#include "lancer/render/optics.h"
+#include "lancer/bsdf/optics.h"
 #include "stability/stability_support.h"
 
 #include <gtest/gtest.h>
@@ -200,15 +200,18 @@ TEST(Stability, NestedAndTouchingMedia) {
     add_mesh(s, block, g, glm::translate(DMat4(1.0), DVec3(0, 0, 0.2)));
     s.commit();
     EXPECT_EQ(s.camera_media().top(), g);
-    // at normal incidence nothing bends: the line stays put, dimmed by the exit reflection
+    // at normal incidence nothing bends: the line stays put, dimmed by the exit reflection and
+    // brightened by eta^2 = 2.25: radiance over n^2 is what is conserved across the interface
+    // (the radiance theorem), so a camera in glass sees n^2 times the radiance outside
     const std::vector<float> img = render(s);
     Scene bare = line_scene();
     const std::vector<float> ref = render(bare);
     const double shift = row_centroid(img, W, H) - row_centroid(ref, W, H);
+    const double analytic = 1.5 * 1.5 * (1.0 - fresnel_dielectric(1.0f, 1.5f, 1.0f));
     std::printf("case 5: camera inside glass: shift %.3f px, transmitted %.4f (analytic %.4f)\n", shift,
-                row_sum(img, W, H) / row_sum(ref, W, H), 1.0 - fresnel_dielectric(1.0f, 1.5f, 1.0f));
+                row_sum(img, W, H) / row_sum(ref, W, H), analytic);
     EXPECT_NEAR(shift, 0.0, 0.2);
-    EXPECT_NEAR(row_sum(img, W, H) / row_sum(ref, W, H), 1.0 - fresnel_dielectric(1.0f, 1.5f, 1.0f), 0.01);
+    EXPECT_NEAR(row_sum(img, W, H) / row_sum(ref, W, H), analytic, 0.02);
   }
 }
 

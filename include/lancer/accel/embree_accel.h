@@ -10,10 +10,11 @@
 
 namespace lancer {
 
-/// Decides whether a hit on a triangle counts (alpha masks), for closest-hit and shadow rays.
-/// ray_hash identifies the ray, for stochastic coverage.
-struct AlphaTest {
-  bool (*accept)(const void* user, uint32_t primitive, float u, float v, uint32_t ray_hash) = nullptr;
+/// Decides whether a hit on a triangle counts (alpha masks, culled back faces), for closest-hit
+/// and shadow rays alike. dir is the ray's direction in the mesh's space; ray_hash identifies
+/// the ray, for stochastic coverage.
+struct HitFilter {
+  bool (*accept)(const void* user, uint32_t primitive, float u, float v, const Vec3& dir, uint32_t ray_hash) = nullptr;
   const void* user = nullptr;
 };
 
@@ -23,7 +24,7 @@ struct AccelMesh {
   size_t vertex_count = 0;
   const uint32_t* indices = nullptr;
   size_t triangle_count = 0;
-  const AlphaTest* alpha = nullptr;  // must outlive the accel; nullptr = opaque
+  const HitFilter* filter = nullptr;  // must outlive the accel; nullptr = every hit counts
   std::vector<const Vec3*> motion_steps;  // vertex motion: positions per time step (padded like positions)
 };
 

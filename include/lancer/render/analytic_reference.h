@@ -10,8 +10,8 @@
 namespace lancer {
 
 /// The exact image of a committed scene whose only non-emitting surface is one diffuse quad
-/// (untextured, no highlight) lit by point lights and one-sided rectangle lights it sees whole:
-/// Lambert's contour formula for each rectangle's irradiance, I cos / d^2 for points, averaged
+/// (untextured, no highlight) lit by point lights and one-sided convex quad lights it sees whole,
+/// taken from the scene description: Lambert's contour formula for each quad's irradiance, I cos / d^2 for points, averaged
 /// over `subsamples`^2 points per pixel (box filter, pinhole camera). Anything else: nullopt,
 /// with the reason in why_not.
 std::optional<Image> analytic_reference(const Scene& scene, std::string& why_not, int subsamples = 8);

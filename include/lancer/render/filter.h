@@ -1,12 +1,9 @@
 // Pixel reconstruction filters: box, tent, Gaussian and Mitchell-Netravali, separable in x and y.
 #pragma once
 
-#include <cstdint>
-#include <string>
+#include "lancer/scene/render_settings.h"
 
 namespace lancer {
-
-enum class FilterKind : uint8_t { Box, Tent, Gaussian, Mitchell };
 
 struct PixelFilter {
   FilterKind kind = FilterKind::Box;
@@ -17,9 +14,6 @@ struct PixelFilter {
   float eval_1d(float d) const;
 };
 
-/// Parses "box" / "tent" / "gaussian" / "mitchell"; false otherwise.
-bool parse_filter_kind(const std::string& name, FilterKind& kind);
-const char* filter_name(FilterKind kind);
 /// The customary radius: box 0.5, tent 1, Gaussian 1.5 (sigma 0.5), Mitchell 2.
 float default_filter_radius(FilterKind kind);
 

@@ -2,22 +2,12 @@
 #pragma once
 
 #include "lancer/core/math.h"
+#include "lancer/scene/render_settings.h"
 
 #include <cstdint>
 #include <string>
 
 namespace lancer {
-
-enum class SamplerKind : uint8_t {
-  Regular,      // cell centres of a grid (the classic "echantillonnage regulier")
-  Stratified,   // jittered strata: correlated multi-jittered (Kensler 2013), any sample count
-  Independent,  // uniform random in every dimension
-  Sobol,        // Owen-scrambled, shuffled Sobol (0,2)-sequence pairs (Burley 2020)
-};
-
-/// Parses "regular" / "stratified" / "independent" / "sobol"; false for anything else.
-bool parse_sampler_kind(const std::string& name, SamplerKind& kind);
-const char* sampler_name(SamplerKind kind);
 
 /// One sample of one pixel. Each dimension (pixel position, lens, time, light, lobe, ...) is a
 /// separate, decorrelated pattern over the pixel's samples; a dimension may hold `count`

@@ -1,16 +1,18 @@
 // Recursive Whitted ray tracing (shadow, reflection and refraction rays), run iteratively, with
 // the distributed extensions: area lights, glossy lobes sampled and combined with light sampling
-// by multiple importance sampling.
+// by multiple importance sampling. Transport only: materials and lights keep their own
+// evaluation, sampling and densities (bsdf/, light/).
 #pragma once
 
 #include "lancer/accel/embree_accel.h"
+#include "lancer/bsdf/bsdf.h"
 #include "lancer/core/color.h"
 #include "lancer/core/ray.h"
-#include "lancer/scene/medium_stack.h"
 #include "lancer/render/ray_counts.h"
 #include "lancer/render/ray_offset.h"
 #include "lancer/render/sampler.h"
-#include "lancer/scene/emitter.h"
+#include "lancer/scene/medium_stack.h"
+#include "lancer/scene/render_settings.h"
 
 #include <cstdint>
 #include <vector>
@@ -19,10 +21,11 @@ namespace lancer {
 
 class Scene;
 struct Material;
-struct SurfaceInteraction;
+struct ShadingPoint;
+struct LightSample;
 
 struct IntegratorOptions {
-  int max_depth = 8;          // specular bounces; primary ray = depth 0
+  int max_depth = 8;          // specular and glossy bounces; primary ray = depth 0
   float min_weight = 1e-4f;   // rays whose path weight falls below this are not traced
   OffsetPolicy offset;
   int light_samples = 1;      // shadow rays per area light per shading point, stratified over the light
@@ -42,25 +45,12 @@ struct PendingRay {
   int depth = 0;
   RayType type = RayType::Camera;
   MediumStack media;
-  float mis_density = 0.0f;  // lobe-sampled ray: samples x pdf of its direction (0 = none)
-  Vec3 mis_origin{0.0f};     // the shading point it left, for the light pdf of what it hits
-  bool glossy_split = false; // a glossy hit upstream already split the path
-};
-
-/// How a smooth interface splits light (Fresnel R to reflection, the rest to transmission).
-struct InterfaceWeights {
-  float specular = 1.0f;       // scales the dielectric Fresnel reflectance
-  Rgb extra_reflection{0.0f};  // added to the reflection weight (metal part of a glTF material)
-  Rgb transmission{1.0f};      // tint of the transmitted part
-  bool thin = false;           // thin-walled: no bending, no medium change
-};
-
-/// One direction's worth of a BRDF for direct light: the part only light sampling covers, and
-/// the glossy part that lobe sampling covers too (weighted by MIS), with the lobe's pdf.
-struct DirectTerms {
-  Rgb plain{0.0f};
-  Rgb glossy{0.0f};
+  // a ray sampled from a glossy lobe: the lobe's density of its direction and how many lobe
+  // samples were taken with it, for the MIS weight of the light it may hit (0 = not a lobe ray)
   float lobe_pdf = 0.0f;
+  float lobe_count = 0.0f;
+  Vec3 lobe_origin{0.0f};      // the shading point it left
+  bool glossy_split = false;   // a glossy hit upstream already split the path
 };
 
 class WhittedIntegrator {
@@ -76,29 +66,24 @@ class WhittedIntegrator {
                   std::vector<PendingRay>& stack) const;
 
  private:
-  Rgb li_from_hit(const Ray& ray, const RawHit* first_hit, Sampler& sampler, RayCounts& counts, std::vector<PendingRay>& stack,
-                  bool first_known) const;
-  void shade(const PendingRay& pr, SurfaceInteraction& si, const Material& m, const Vec3& wo, Sampler& sampler,
-             Rgb& radiance, RayCounts& counts, std::vector<PendingRay>& stack) const;
-  template <typename Terms>
-  Rgb direct_light(const SurfaceInteraction& si, float lobe_count, Sampler& sampler, RayCounts& counts,
-                   const Terms& terms) const;
-  template <typename Terms>
-  Rgb emitter_light(const SurfaceInteraction& si, const Emitter& e, float pick_pdf, float u_pick, uint32_t dim, uint32_t j,
-                    uint32_t n, float lobe_count, Sampler& sampler, RayCounts& counts, const Terms& terms) const;
-  void scatter_interface(const PendingRay& in, const SurfaceInteraction& si, const Vec3& wo, const InterfaceWeights& w,
-                         std::vector<PendingRay>& stack) const;
-  void scatter_rough_interface(const PendingRay& in, const SurfaceInteraction& si, const Vec3& wo, const InterfaceWeights& w,
-                               float alpha, Sampler& sampler, std::vector<PendingRay>& stack) const;
-  template <typename Fresnel>
-  void scatter_glossy_reflection(const PendingRay& in, const SurfaceInteraction& si, const Vec3& wo, float alpha,
-                                 const Fresnel& fresnel, Sampler& sampler, std::vector<PendingRay>& stack) const;
+  Rgb trace(const Ray& ray, const RawHit* first_hit, bool first_known, Sampler& sampler, RayCounts& counts,
+            std::vector<PendingRay>& stack) const;
+  void shade(const PendingRay& pr, const ShadingPoint& sp, const Material& m, Sampler& sampler, Rgb& radiance,
+             RayCounts& counts, std::vector<PendingRay>& stack) const;
+  void scatter_delta(const PendingRay& pr, const ShadingPoint& sp, const Bsdf& bsdf, const MediumStack& beyond, float eta,
+                     std::vector<PendingRay>& stack) const;
+  void scatter_glossy(const PendingRay& pr, const ShadingPoint& sp, const Bsdf& bsdf, const MediumStack& beyond,
+                      Sampler& sampler, std::vector<PendingRay>& stack) const;
+  // direct light (direct_light.cpp)
+  Rgb direct_light(const ShadingPoint& sp, const Bsdf& bsdf, float lobe_count, Sampler& sampler, RayCounts& counts) const;
+  Rgb light_contribution(const ShadingPoint& sp, const Bsdf& bsdf, const LightSample& ls, float pick_pdf, float lobe_count,
+                         RayCounts& counts) const;
   float emission_mis_weight(const PendingRay& pr, const SurfaceInteraction& si) const;
+
   int lobe_samples(const PendingRay& pr) const;
-  void push(std::vector<PendingRay>& stack, const PendingRay& parent, RayType type, const Ray& ray,
-            const Rgb& weight, const MediumStack& media, int depth_step = 1) const;
-  void push_lobe(std::vector<PendingRay>& stack, const PendingRay& parent, RayType type, const Ray& ray, const Rgb& weight,
-                 const MediumStack& media, float mis_density, const Vec3& origin) const;
+  /// The part of the pixel a cut path of this weight would have brought (for the truncation report).
+  double image_share(const Rgb& weight, const MediumStack& media) const;
+  void push(std::vector<PendingRay>& stack, PendingRay ray) const;
 
   const Scene& m_scene;
   IntegratorOptions m_options;

@@ -21,12 +21,6 @@ class MediumStack {
       if (best < 0 || m_priority[i] >= m_priority[best]) best = i;
     return best < 0 ? none : m_ids[best];
   }
-  int top_priority() const {
-    int best = -1, p = 0;
-    for (int i = 0; i < m_size; ++i)
-      if (best < 0 || m_priority[i] >= m_priority[best]) best = i, p = m_priority[i];
-    return best < 0 ? -1 << 30 : p;
-  }
   bool contains(uint32_t id) const {
     for (int i = 0; i < m_size; ++i)
       if (m_ids[i] == id) return true;

@@ -2,12 +2,35 @@
 #pragma once
 
 #include "lancer/core/color.h"
-#include "lancer/scene/emitter.h"
 
 #include <cstdint>
 #include <string>
 
 namespace lancer {
+
+/// How pixel samples are placed (render/sampler.h).
+enum class SamplerKind : uint8_t {
+  Regular,      // cell centres of a grid (the classic "echantillonnage regulier")
+  Stratified,   // jittered strata: correlated multi-jittered (Kensler 2013), any sample count
+  Independent,  // uniform random in every dimension
+  Sobol,        // Owen-scrambled, shuffled Sobol (0,2)-sequence pairs (Burley 2020)
+};
+/// Parses "regular" / "stratified" / "independent" / "sobol"; false for anything else.
+bool parse_sampler_kind(const std::string& name, SamplerKind& kind);
+const char* sampler_name(SamplerKind kind);
+
+/// The pixel reconstruction filter (render/filter.h).
+enum class FilterKind : uint8_t { Box, Tent, Gaussian, Mitchell };
+/// Parses "box" / "tent" / "gaussian" / "mitchell"; false otherwise.
+bool parse_filter_kind(const std::string& name, FilterKind& kind);
+const char* filter_name(FilterKind kind);
+
+/// How a point on an area light is chosen: uniformly by area, or uniformly in the solid angle
+/// the light subtends (spherical rectangles, spherical triangles, the cone of a sphere; disks
+/// always use area sampling).
+enum class LightSampling : uint8_t { Area, SolidAngle };
+bool parse_light_sampling(const std::string& name, LightSampling& s);
+const char* light_sampling_name(LightSampling s);
 
 struct RenderSettings {
   int width = 512;

@@ -4,7 +4,7 @@
 #include "lancer/accel/embree_accel.h"
 #include "lancer/core/ray.h"
 #include "lancer/scene/camera.h"
-#include "lancer/scene/emitter.h"
+#include "lancer/light/light.h"
 #include "lancer/scene/interaction.h"
 #include "lancer/scene/light.h"
 #include "lancer/scene/material.h"
@@ -70,10 +70,12 @@ class Scene {
 
   // after commit
   DVec3 render_origin() const;  // world position of the render-space origin
+  /// Every light in render space: the delta lights, then an area light for each shape whose
+  /// material emits (unless it moves or is an ellipsoid: visible, not sampled; a warning says so).
   const std::vector<RenderLight>& render_lights() const;
-  const std::vector<Emitter>& emitters() const;  // area lights: every shape whose material emits
-  const std::vector<float>& emitter_power_cdf() const;  // cumulative emitter power, normalised
-  int32_t emitter_of_object(uint32_t object) const;     // index into emitters(), or -1
+  const std::vector<uint32_t>& area_lights() const;     // indices into render_lights()
+  const std::vector<float>& area_light_power_cdf() const;  // cumulative power of area_lights(), normalised
+  int32_t light_of_object(uint32_t object) const;       // index into render_lights(), or -1
   const CameraRays& camera_rays() const;
   /// Whether rays need a time: something moves during a shutter interval of non-zero length.
   bool has_motion() const;
@@ -88,7 +90,7 @@ class Scene {
 
  private:
   struct Compiled;
-  void build_emitters(Compiled& c, const DMat4& render_from_world) const;
+  void build_lights(Compiled& c) const;
   void find_camera_media();
   std::unique_ptr<Compiled> m_compiled;
 };

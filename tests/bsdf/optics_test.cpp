@@ -1,6 +1,6 @@
 // Reflection, refraction (Snell, total internal reflection) and Fresnel against their formulas.
 #include "lancer/core/hash.h"
-#include "lancer/render/optics.h"
+#include "lancer/bsdf/optics.h"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
-// Area-light sampling against closed forms: Lambert's polygon formula for rectangles and
-// triangles, pi L sin^2(alpha) cos(theta) for spheres; both strategies unbiased, and solid-angle
-// sampling has lower error for near, large lights.
+// Area-light sampling against references lancer does not compute: numerical quadrature of the
+// irradiance over rectangles and triangles, pi L sin^2(alpha) cos(theta) for spheres; both
+// strategies unbiased, and solid-angle sampling has lower error for near, large lights.
 #include "lancer/core/hash.h"
+#include "lancer/light/light.h"
 #include "lancer/render/sampler.h"
-#include "lancer/scene/emitter.h"
-#include "support/lambert_polygon.h"
+#include "support/irradiance.h"
 
 #include <gtest/gtest.h>
 
@@ -14,45 +14,46 @@
 namespace lancer {
 namespace {
 
-Emitter rectangle(const Vec3& corner, const Vec3& eu, const Vec3& ev, float L) {
-  Emitter e;
-  e.kind = EmitterKind::Rectangle;
+RenderLight rectangle(const Vec3& corner, const Vec3& eu, const Vec3& ev, float L) {
+  RectangleLight e;
   e.corner = corner;
   e.edge_u = eu;
   e.edge_v = ev;
-  e.radiance = Rgb(L);
-  prepare_emitter(e);
+  e.emission.radiance = Rgb(L);
+  prepare(e);
   return e;
 }
 
-Emitter triangles(const std::vector<Vec3>& p, float L) {
-  Emitter e;
-  e.kind = EmitterKind::Triangles;
-  for (size_t i = 0; i + 2 < p.size(); i += 3) e.triangles.push_back({p[i], p[i + 1], p[i + 2]});
-  e.radiance = Rgb(L);
-  prepare_emitter(e);
+RenderLight triangles(const std::vector<Vec3>& p, float L) {
+  TriangleMeshLight e;
+  for (size_t i = 0; i + 2 < p.size(); i += 3) {
+    EmitterTriangle t{p[i], p[i + 1], p[i + 2]};
+    t.n = glm::normalize(glm::cross(p[i + 1] - p[i], p[i + 2] - p[i]));
+    e.triangles.push_back(t);
+  }
+  e.emission.radiance = Rgb(L);
+  prepare(e);
   return e;
 }
 
-Emitter sphere(const Vec3& c, float r, float L) {
-  Emitter e;
-  e.kind = EmitterKind::Sphere;
+RenderLight sphere(const Vec3& c, float r, float L) {
+  SphereLight e;
   e.center = c;
   e.radius = r;
-  e.radiance = Rgb(L);
-  prepare_emitter(e);
+  e.emission.radiance = Rgb(L);
+  prepare(e);
   return e;
 }
 
 /// E estimate at x (normal n) from n_samples stratified samples of pattern `seed`.
-double estimate(const Emitter& e, const Vec3& x, const Vec3& n, uint32_t n_samples, LightSampling s, uint32_t seed) {
+double estimate(const RenderLight& e, const Vec3& x, const Vec3& n, uint32_t n_samples, LightSampling s, uint32_t seed) {
   const std::vector<Texture> none;
   double sum = 0.0;
   for (uint32_t j = 0; j < n_samples; ++j) {
-    EmitterSample ls;
     const Vec2 u = cmj_2d(j, n_samples, seed);
     const float pick = unit_float(hash_combine(seed, j));
-    if (!sample_emitter(e, none, x, u, pick, s, ls)) continue;
+    const LightSample ls = sample_light(e, none, x, u, pick, s);
+    if (!ls) continue;
     const double cos_s = glm::dot(n, ls.wi);
     if (cos_s > 0.0) sum += double(ls.radiance.r) * cos_s / double(ls.pdf);
   }
@@ -75,12 +76,13 @@ const Placement placements[] = {
 std::vector<DVec3> rect_polygon() {
   return {DVec3(corner), DVec3(corner + eu), DVec3(corner + eu + ev), DVec3(corner + ev)};
 }
+const DVec3 down(0, -1, 0);
 
-TEST(Emitter, RectangleIrradianceMatchesLambertPolygonFormula) {
-  const Emitter e = rectangle(corner, eu, ev, 3.0f);
-  ASSERT_LT(e.normal.y, 0.0f);  // faces down
+TEST(AreaLight, RectangleIrradianceMatchesLambertPolygonFormula) {
+  const RenderLight e = rectangle(corner, eu, ev, 3.0f);
+  ASSERT_LT(std::get<RectangleLight>(e).normal.y, 0.0f);  // faces down
   for (const Placement& p : placements) {
-    const double exact = test::lambert_polygon_irradiance(rect_polygon(), DVec3(p.x), DVec3(p.n), 3.0);
+    const double exact = test::polygon_irradiance_quadrature(rect_polygon(), down, DVec3(p.x), DVec3(p.n), 3.0);
     for (LightSampling s : {LightSampling::Area, LightSampling::SolidAngle}) {
       const double est = estimate(e, p.x, p.n, 1 << 16, s, 7);
       EXPECT_NEAR(est / exact, 1.0, 0.005) << p.name << " " << light_sampling_name(s);
@@ -88,12 +90,12 @@ TEST(Emitter, RectangleIrradianceMatchesLambertPolygonFormula) {
   }
 }
 
-TEST(Emitter, TriangleIrradianceMatchesLambertPolygonFormula) {
+TEST(AreaLight, TriangleIrradianceMatchesLambertPolygonFormula) {
   const Vec3 a(-0.6f, 1.0f, -0.4f), b(0.5f, 1.0f, -0.5f), c(0.0f, 1.0f, 0.7f);  // counter-clockwise seen from below: faces down
-  const Emitter e = triangles({a, b, c}, 2.0f);
+  const RenderLight e = triangles({a, b, c}, 2.0f);
   const std::vector<DVec3> poly = {DVec3(a), DVec3(b), DVec3(c)};
   for (const Placement& p : placements) {
-    const double exact = test::lambert_polygon_irradiance(poly, DVec3(p.x), DVec3(p.n), 2.0);
+    const double exact = test::polygon_irradiance_quadrature(poly, down, DVec3(p.x), DVec3(p.n), 2.0);
     for (LightSampling s : {LightSampling::Area, LightSampling::SolidAngle}) {
       const double est = estimate(e, p.x, p.n, 1 << 16, s, 11);
       EXPECT_NEAR(est / exact, 1.0, 0.005) << p.name << " " << light_sampling_name(s);
@@ -101,10 +103,10 @@ TEST(Emitter, TriangleIrradianceMatchesLambertPolygonFormula) {
   }
 }
 
-TEST(Emitter, SphereIrradianceMatchesClosedForm) {
-  const Emitter e = sphere(Vec3(0.3f, 2.0f, -0.2f), 0.5f, 5.0f);
+TEST(AreaLight, SphereIrradianceMatchesClosedForm) {
+  const RenderLight e = sphere(Vec3(0.3f, 2.0f, -0.2f), 0.5f, 5.0f);
   for (const Vec3 n : {Vec3(0, 1, 0), glm::normalize(Vec3(0.3f, 1.0f, 0.2f))}) {
-    const DVec3 to_c = DVec3(e.center);
+    const DVec3 to_c = DVec3(std::get<SphereLight>(e).center);
     const double d = glm::length(to_c), cos_theta = glm::dot(DVec3(n), to_c / d);
     const double exact = test::sphere_irradiance(5.0, 0.5, d, cos_theta);
     for (LightSampling s : {LightSampling::Area, LightSampling::SolidAngle}) {
@@ -114,7 +116,7 @@ TEST(Emitter, SphereIrradianceMatchesClosedForm) {
 }
 
 /// The same estimate with the renderer's Sampler (one pixel sample holding n light samples).
-double estimate_with(const Emitter& e, const Vec3& x, const Vec3& n, uint32_t n_samples, LightSampling s, SamplerKind kind,
+double estimate_with(const RenderLight& e, const Vec3& x, const Vec3& n, uint32_t n_samples, LightSampling s, SamplerKind kind,
                      uint32_t seed) {
   const std::vector<Texture> none;
   Sampler sampler(kind, 1, seed);
@@ -122,8 +124,8 @@ double estimate_with(const Emitter& e, const Vec3& x, const Vec3& n, uint32_t n_
   const uint32_t dim = sampler.next_dimension();
   double sum = 0.0;
   for (uint32_t j = 0; j < n_samples; ++j) {
-    EmitterSample ls;
-    if (!sample_emitter(e, none, x, sampler.get_2d_at(dim, j, n_samples), 0.5f, s, ls)) continue;
+    const LightSample ls = sample_light(e, none, x, sampler.get_2d_at(dim, j, n_samples), 0.5f, s);
+    if (!ls) continue;
     const double cos_s = glm::dot(n, ls.wi);
     if (cos_s > 0.0) sum += double(ls.radiance.r) * cos_s / double(ls.pdf);
   }
@@ -131,7 +133,7 @@ double estimate_with(const Emitter& e, const Vec3& x, const Vec3& n, uint32_t n_
 }
 
 // RMSE of the estimate over many independent trials (seeds), their mean and its standard error
-void error_of(const Emitter& e, const Placement& p, double exact, LightSampling s, SamplerKind kind, uint32_t n,
+void error_of(const RenderLight& e, const Placement& p, double exact, LightSampling s, SamplerKind kind, uint32_t n,
               double& rmse, double& mean, double& std_error) {
   const int trials = 2000;
   double sq = 0.0, sum = 0.0, sum2 = 0.0;
@@ -146,12 +148,12 @@ void error_of(const Emitter& e, const Placement& p, double exact, LightSampling 
   std_error = std::sqrt(std::max(0.0, sum2 / trials - mean * mean) / trials);
 }
 
-TEST(Emitter, BothStrategiesUnbiasedAndSolidAngleBetterForNearLights) {
+TEST(AreaLight, BothStrategiesUnbiasedAndSolidAngleBetterForNearLights) {
   // a large light close to the receiver
-  const Emitter e = rectangle(Vec3(-1.0f, 0.4f, -1.0f), Vec3(2, 0, 0), Vec3(0, 0, 2), 1.0f);
+  const RenderLight e = rectangle(Vec3(-1.0f, 0.4f, -1.0f), Vec3(2, 0, 0), Vec3(0, 0, 2), 1.0f);
   const Placement p{"near-large", Vec3(0.2f, 0.0f, 0.1f), Vec3(0, 1, 0)};
   const std::vector<DVec3> poly = {DVec3(-1, 0.4, -1), DVec3(-1, 0.4, 1), DVec3(1, 0.4, 1), DVec3(1, 0.4, -1)};
-  const double exact = test::lambert_polygon_irradiance(poly, DVec3(p.x), DVec3(p.n), 1.0);
+  const double exact = test::polygon_irradiance_quadrature(poly, down, DVec3(p.x), DVec3(p.n), 1.0);
   std::printf("relative RMSE of E, near large rectangle (2 x 2 at height 0.4), 2000 trials\n");
   std::printf("  sampler      strategy       1 sample   4 samples  16 samples  64 samples\n");
   for (SamplerKind kind : {SamplerKind::Independent, SamplerKind::Stratified, SamplerKind::Regular, SamplerKind::Sobol}) {

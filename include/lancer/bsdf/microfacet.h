@@ -3,6 +3,8 @@
 // "Sampling the GGX Distribution of Visible Normals", JCGT 7(4), 2018).
 #pragma once
 
+#include "lancer/bsdf/bsdf_sample.h"
+#include "lancer/core/frame.h"
 #include "lancer/core/math.h"
 
 namespace lancer::ggx {
@@ -24,12 +26,29 @@ float visible_normal_pdf(const Vec3& wo, const Vec3& h, float alpha);
 /// Reflection: the pdf (solid angle) of wi = reflect(wo, h) with h from sample_visible_normal.
 float reflection_pdf(const Vec3& wo, const Vec3& wi, float alpha);
 
-/// A local frame around unit n.
-struct Frame {
-  Vec3 t, b, n;
-  explicit Frame(const Vec3& normal) : n(normal) { orthonormal_basis(n, t, b); }
-  Vec3 to_local(const Vec3& v) const { return Vec3(glm::dot(v, t), glm::dot(v, b), glm::dot(v, n)); }
-  Vec3 to_world(const Vec3& v) const { return v.x * t + v.y * b + v.z * n; }
-};
+/// f cos of a GGX reflection lobe with Fresnel factor fresnel(wo.h): F D G2 / (4 cos_o).
+template <typename Fresnel>
+auto reflection_eval(const Vec3& wo, const Vec3& wi, float alpha, const Fresnel& fresnel) -> decltype(fresnel(1.0f)) {
+  using T = decltype(fresnel(1.0f));
+  if (wo.z <= 0.0f || wi.z <= 0.0f) return T(0.0f);
+  const Vec3 h = glm::normalize(wo + wi);
+  return fresnel(glm::dot(wo, h)) * (d(h, alpha) * g2(wo, wi, alpha) / (4.0f * wo.z));
+}
+
+/// A reflected direction from a visible normal: weight = F G2 / G1, pdf = reflection_pdf.
+template <typename Fresnel>
+BsdfSample sample_reflection(const Vec3& wo, float alpha, const Vec2& u, const Fresnel& fresnel) {
+  BsdfSample s;
+  if (wo.z <= 0.0f) return s;
+  const Vec3 h = sample_visible_normal(wo, alpha, u);
+  const float c = glm::dot(wo, h);
+  s.wi = 2.0f * c * h - wo;
+  if (s.wi.z <= 0.0f || c <= 0.0f) return BsdfSample{};
+  s.pdf = visible_normal_pdf(wo, h, alpha) / (4.0f * c);
+  if (!(s.pdf > 0.0f) || !std::isfinite(s.pdf)) return BsdfSample{};
+  s.weight = Rgb(fresnel(c) * (g2(wo, s.wi, alpha) / g1(wo, alpha)));
+  s.lobe = lobe::glossy | lobe::reflection;
+  return s;
+}
 
 }  // namespace lancer::ggx

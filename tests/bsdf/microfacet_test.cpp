@@ -1,7 +1,7 @@
 // GGX lobes: normalised distribution, bounded energy, reciprocity, and sampled directions that
 // follow the pdf (chi-square test).
 #include "lancer/core/hash.h"
-#include "lancer/render/microfacet.h"
+#include "lancer/bsdf/microfacet.h"
 
 #include <gtest/gtest.h>
 
@@ -54,6 +54,25 @@ TEST(Microfacet, DistributionIsNormalisedAndEnergyIsBounded) {
       EXPECT_NEAR(hemisphere_integral([&](const Vec3& h) { return ggx::visible_normal_pdf(wo, h, alpha); }, nt, 200), 1.0, 5e-3);
       EXPECT_LE(hemisphere_integral([&](const Vec3& wi) { return ggx::reflection_pdf(wo, wi, alpha); }, nt, 200), 1.0 + 5e-3);
     }
+  }
+}
+
+TEST(Microfacet, NearlySmoothLobesStayFiniteAtTheirPeak) {
+  // found on DamagedHelmet: with alpha 1e-4 the textbook form cos^2 (a^2 - 1) + 1 cancels to 0 or
+  // below near h = n, and D (and so the lobe's pdf, and the MIS weight) became infinite
+  const float alpha = 1e-4f;
+  for (float tilt : {0.0f, 1e-7f, 1e-5f, 1e-4f, 1e-3f}) {
+    const Vec3 h = glm::normalize(Vec3(tilt, 0.5f * tilt, 1.0f));
+    const float d = ggx::d(h, alpha);
+    EXPECT_TRUE(std::isfinite(d) && d > 0.0f) << tilt << " " << d;
+    // the closed form at the peak: D(n) = 1 / (pi alpha^2)
+    if (tilt == 0.0f) EXPECT_NEAR(d * (M_PI * alpha * alpha), 1.0, 1e-5);
+  }
+  const Vec3 wo = glm::normalize(Vec3(0.3f, 0.0f, 1.0f));
+  for (uint32_t i = 0; i < 20000; ++i) {
+    const BsdfSample s = ggx::sample_reflection(wo, alpha, Vec2(unit_float(hash_u32(i)), unit_float(hash_u32(i + 91))),
+                                                [](float) { return 1.0f; });
+    if (s) EXPECT_TRUE(std::isfinite(s.pdf) && is_finite(s.weight)) << i;
   }
 }
 

@@ -1,5 +1,5 @@
 // Solid-angle sampling of rectangles, triangles and spheres.
-#include "lancer/scene/spherical_sampling.h"
+#include "lancer/light/spherical_sampling.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // GGX evaluation and visible-normal sampling.
-#include "lancer/render/microfacet.h"
+#include "lancer/bsdf/microfacet.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,14 @@
 namespace lancer::ggx {
 
 float d(const Vec3& h, float alpha) {
+  // 1 / (pi a^2 cos^4 (1 + tan^2 / a^2)^2), without the cancellation of cos^2 (a^2 - 1) + 1,
+  // which loses everything near the peak of a nearly smooth lobe
+  const float cos2 = h.z * h.z;
   if (h.z <= 0.0f) return 0.0f;
+  const float tan2 = std::max(0.0f, h.x * h.x + h.y * h.y) / cos2;
   const float a2 = alpha * alpha;
-  const float t = h.z * h.z * (a2 - 1.0f) + 1.0f;
-  return a2 / (pi * t * t);
+  const float e = 1.0f + tan2 / a2;
+  return 1.0f / (pi * a2 * cos2 * cos2 * e * e);
 }
 
 float lambda(const Vec3& w, float alpha) {
