@@ -44,7 +44,8 @@ int write_knot(long triangles, const char* path) {
     for (long j = 0; j < around; ++j) {
       const long a = i * around + j + 1, b = ((i + 1) % along) * around + j + 1;
       const long c = ((i + 1) % along) * around + (j + 1) % around + 1, d = i * around + (j + 1) % around + 1;
-      std::fprintf(f, "f %ld//%ld %ld//%ld %ld//%ld\nf %ld//%ld %ld//%ld %ld//%ld\n", a, a, b, b, c, c, a, a, c, c, d, d);
+      // counter-clockwise seen from outside, as the vertex normals point
+      std::fprintf(f, "f %ld//%ld %ld//%ld %ld//%ld\nf %ld//%ld %ld//%ld %ld//%ld\n", a, a, c, c, b, b, a, a, d, d, c, c);
     }
   }
   return std::fclose(f) == 0 ? 0 : 1;
