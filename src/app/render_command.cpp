@@ -7,6 +7,7 @@
 #include "lancer/core/error.h"
 #include "lancer/core/hash.h"
 #include "lancer/core/version.h"
+#include "lancer/io/environment_loader.h"
 #include "lancer/io/image_reader.h"
 #include "lancer/io/image_writer.h"
 #include "lancer/io/scene_json.h"
@@ -16,6 +17,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -59,7 +61,34 @@ struct RenderArgs {
   double checkpoint = 0.0;     // seconds between checkpoints, 0 = none
   bool resume = false;
   double grace = 2.0;          // seconds a stop waits for the current pass
+  std::string env;             // environment: an image path or R,G,B
+  std::optional<float> env_scale, env_rotate;
 };
+
+/// --env PATH or --env R,G,B (or one grey number), with --env-scale and --env-rotate, over the
+/// scene's own environment.
+void apply_environment(const RenderArgs& a, Scene& scene) {
+  if (!a.env.empty()) {
+    float r = 0, g = 0, b = 0;
+    char tail = 0;
+    const int n = std::sscanf(a.env.c_str(), "%f,%f,%f%c", &r, &g, &b, &tail);
+    const std::filesystem::path path(a.env);
+    if ((n == 3 || n == 1) && !std::filesystem::exists(path)) {
+      if (n == 1) g = b = r;
+      if (!(r >= 0 && g >= 0 && b >= 0) || !std::isfinite(r + g + b)) {
+        throw UsageError(fmt::format("--env {}: radiance must be finite and >= 0", a.env));
+      }
+      scene.environment = constant_environment(Rgb(r, g, b));
+    } else {
+      scene.environment = load_environment_image(a.env);
+    }
+  }
+  if (a.env_scale || a.env_rotate) {
+    if (!scene.environment.enabled) throw UsageError("--env-scale and --env-rotate need an environment (--env, or the scene's own)");
+    if (a.env_scale) scene.environment.scale = *a.env_scale;
+    if (a.env_rotate) scene.environment.rotate_y_degrees = *a.env_rotate;
+  }
+}
 
 // settings that must match between a partial render and its resumption
 const char* const resume_keys[] = {"lancer:scene", "lancer:scene_hash", "lancer:spp", "lancer:seed", "lancer:max_depth",
@@ -154,6 +183,7 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
     rs.shutter_open = *frame_time - 0.5 * length;
     rs.shutter_close = *frame_time + 0.5 * length;
   }
+  apply_environment(a, scene);
   if (a.aperture) scene.camera.aperture_radius = *a.aperture;
   if (a.focus_distance) scene.camera.focus_distance = *a.focus_distance;
   if (a.sampler) rs.sampler = *a.sampler;
@@ -378,6 +408,10 @@ Command add_render_command(CLI::App& app) {
   cmd->add_option("--focus-distance", args->focus_distance, "Focus distance along the view axis")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--light-sampling", args->light_sampling, "Area-light sampling: solid-angle (default) or area");
+  cmd->add_option("--env", args->env,
+                  "Environment light: an equirectangular image (EXR, HDR, any format OpenImageIO reads) or a radiance R,G,B");
+  cmd->add_option("--env-scale", args->env_scale, "Multiplies the environment's radiance")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--env-rotate", args->env_rotate, "Rotates the environment about +y, in degrees");
   cmd->add_option("--tile-size", args->tile_size, "Tile side in pixels (the image does not depend on it)")
       ->check(CLI::Range(1, 4096));
   cmd->add_option("--scene", args->gltf.scene, "glTF: the scene index to render (default: the file's default scene)")

@@ -4,6 +4,7 @@
 #include "io/json_reader.h"
 #include "io/json_transform.h"
 #include "lancer/core/error.h"
+#include "lancer/io/environment_loader.h"
 #include "lancer/io/obj_reader.h"
 #include "lancer/render/filter.h"
 #include "lancer/render/sampler.h"
@@ -403,6 +404,34 @@ struct Parser {
     for (size_t i = 0; i < a.size(); ++i) f(JsonObject(a[i], file, fmt::format("{}[{}]", key, i)));
   }
 
+  /// {"file": image, "radiance": [r, g, b], "scale": s, "rotate_y": degrees}: an image (times
+  /// radiance) or a constant radiance.
+  void environment(JsonObject e) {
+    Environment env;
+    if (e.has("file")) {
+      const std::string name = e.get_string("file");
+      const std::filesystem::path p = std::filesystem::path(name).is_absolute() ? std::filesystem::path(name)
+                                                                               : std::filesystem::path(base_dir) / name;
+      try {
+        env = load_environment_image(p.string());
+      } catch (const UsageError& err) {
+        e.fail("file", err.what());
+      }
+      env.radiance = e.get_color("radiance", Vec3(1.0f));
+    } else {
+      env = constant_environment(e.get_color("radiance", Vec3(1.0f)));
+    }
+    for (int i = 0; i < 3; ++i) {
+      if (!(env.radiance[i] >= 0.0f) || !std::isfinite(env.radiance[i])) e.fail("radiance", "components must be finite and >= 0");
+    }
+    env.scale = float(e.get_number("scale", 1.0));
+    if (!(env.scale >= 0.0f) || !std::isfinite(env.scale)) e.fail("scale", "must be finite and >= 0");
+    env.rotate_y_degrees = e.get_number("rotate_y", 0.0);
+    if (!std::isfinite(env.rotate_y_degrees)) e.fail("rotate_y", "must be a finite angle in degrees");
+    e.check_unused({"file", "radiance", "scale", "rotate_y"});
+    scene.environment = std::move(env);
+  }
+
   void parse(const nlohmann::json& j) {
     JsonObject root(j, file, "");
     if (!root.has("format")) root.fail(fmt::format("missing \"format\": \"{}\"", format_tag));
@@ -418,7 +447,8 @@ struct Parser {
     }
     each(root, "shapes", [&](JsonObject s) { shape(std::move(s)); });
     each(root, "lights", [&](JsonObject l) { light(std::move(l)); });
-    root.check_unused({"format", "name", "camera", "render", "materials", "shapes", "lights"});
+    if (root.has("environment")) environment(root.object("environment"));
+    root.check_unused({"format", "name", "camera", "render", "materials", "shapes", "lights", "environment"});
   }
 };
 

@@ -137,10 +137,8 @@ Rgb WhittedIntegrator::direct_light(const ShadingPoint& sp, const Bsdf& bsdf, fl
   return sum;
 }
 
-float WhittedIntegrator::emission_mis_weight(const PendingRay& pr, const SurfaceInteraction& si) const {
-  if (pr.lobe_pdf <= 0.0f || !m_options.glossy_mis || m_options.light_samples <= 0) return 1.0f;
-  const int32_t index = m_scene.light_of_object(si.object);
-  if (index < 0) return 1.0f;
+float WhittedIntegrator::light_mis_weight(const PendingRay& pr, int32_t index, const SurfaceInteraction* si) const {
+  if (pr.lobe_pdf <= 0.0f || !m_options.glossy_mis || m_options.light_samples <= 0 || index < 0) return 1.0f;
   const std::vector<uint32_t>& area = m_scene.area_lights();
   float pick = 1.0f;
   if (area.size() > size_t(m_options.max_separate_emitters)) {
@@ -148,9 +146,10 @@ float WhittedIntegrator::emission_mis_weight(const PendingRay& pr, const Surface
     const size_t a = size_t(index) - area.front();
     pick = cdf[a] - (a ? cdf[a - 1] : 0.0f);
   }
-  const float pdf_light =
-      pick * light_pdf(m_scene.render_lights()[size_t(index)], pr.lobe_origin, LightHit{si.p, si.ng, si.primitive}, m_options.light_sampling);
-  return power_heuristic(pr.lobe_count * pr.lobe_pdf, float(m_options.light_samples) * pdf_light);
+  const RenderLight& light = m_scene.render_lights()[size_t(index)];
+  const float pdf_light = si ? light_pdf(light, pr.lobe_origin, LightHit{si->p, si->ng, si->primitive}, m_options.light_sampling)
+                             : light_pdf_direction(light, pr.lobe_origin, glm::normalize(pr.ray.d), m_options.light_sampling);
+  return power_heuristic(pr.lobe_count * pr.lobe_pdf, float(m_options.light_samples) * pick * pdf_light);
 }
 
 }  // namespace lancer

@@ -117,7 +117,7 @@ Rgb WhittedIntegrator::trace(const Ray& camera_ray, const RawHit* first_hit, boo
       }
     }
     if (!hit) {
-      radiance += pr.weight * m_scene.render.background;
+      radiance += pr.weight * escaped_radiance(pr);
       continue;
     }
     const Material& m = m_scene.materials[si.material];
@@ -127,6 +127,14 @@ Rgb WhittedIntegrator::trace(const Ray& camera_ray, const RawHit* first_hit, boo
   }
   counts.truncated_weight += m_truncated;
   return radiance;
+}
+
+Rgb WhittedIntegrator::escaped_radiance(const PendingRay& pr) const {
+  const int32_t env = m_scene.environment_light();
+  if (env < 0) return m_scene.render.background;
+  const Vec3 d = glm::normalize(pr.ray.d);
+  const Rgb l = environment_radiance(std::get<EnvironmentLight>(m_scene.render_lights()[size_t(env)]), d);
+  return l * light_mis_weight(pr, env, nullptr);
 }
 
 void WhittedIntegrator::shade(const PendingRay& pr, const ShadingPoint& sp, const Material& m, Sampler& sampler,
@@ -139,7 +147,7 @@ void WhittedIntegrator::shade(const PendingRay& pr, const ShadingPoint& sp, cons
   }
   if (sp.front || m.back_face == BackFace::Shade) {
     Rgb emission = emitted_radiance(m.emission, m.emission_texture, m_scene.textures, sp.si.uv);
-    if (m.emits()) emission *= emission_mis_weight(pr, sp.si);
+    if (m.emits()) emission *= light_mis_weight(pr, m_scene.light_of_object(sp.si.object), &sp.si);
 
     radiance += pr.weight * (emission + m.ambient);
   }

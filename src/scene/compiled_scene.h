@@ -62,6 +62,7 @@ struct Scene::Compiled {
   std::vector<uint32_t> area_lights;      // indices into lights
   std::vector<float> area_light_cdf;      // cumulative power of area_lights, normalised
   std::vector<int32_t> light_of_object;   // index into lights, -1 for objects that are not lights
+  int32_t environment_light = -1;         // index into lights (the last area light), -1 = none
   std::vector<CompiledObject> objects;
   CameraRays camera;
   bool motion = false;

@@ -393,6 +393,7 @@ const std::vector<RenderLight>& Scene::render_lights() const { return m_compiled
 const std::vector<uint32_t>& Scene::area_lights() const { return m_compiled->area_lights; }
 const std::vector<float>& Scene::area_light_power_cdf() const { return m_compiled->area_light_cdf; }
 int32_t Scene::light_of_object(uint32_t object) const { return m_compiled->light_of_object[object]; }
+int32_t Scene::environment_light() const { return m_compiled->environment_light; }
 const CameraRays& Scene::camera_rays() const { return m_compiled->camera; }
 bool Scene::occluded(const Ray& ray) const { return m_compiled->accel.occluded(ray); }
 

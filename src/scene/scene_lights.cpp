@@ -123,6 +123,19 @@ void Scene::build_lights(Compiled& c) const {
     c.area_lights.push_back(uint32_t(c.lights.size()));
     c.lights.push_back(std::move(light));
   }
+  if (environment.enabled) {
+    EnvironmentLight env;
+    env.radiance = environment.radiance * environment.scale;
+    const double angle = glm::radians(environment.rotate_y_degrees);
+    env.cos_rotation = float(std::cos(angle));
+    env.sin_rotation = float(std::sin(angle));
+    if (!environment.texels.empty()) env.image = make_environment_image(environment.width, environment.height, environment.texels);
+    const Bounds3 b = summary().bounds;
+    env.scene_radius = b.empty() ? 1.0f : std::max(1e-6f, float(0.5 * glm::length(b.hi - b.lo)));
+    c.environment_light = int32_t(c.lights.size());
+    c.area_lights.push_back(uint32_t(c.lights.size()));
+    c.lights.push_back(std::move(env));
+  }
   double total = 0.0;
   for (uint32_t i : c.area_lights) total += power(c.lights[i]);
   double run = 0.0;

@@ -219,17 +219,27 @@ TEST(GltfMaterials, FactorsAndExtensionsMapToTheMaterial) {
   EXPECT_FLOAT_EQ(d.metallic, 1.0f);
   EXPECT_FLOAT_EQ(d.roughness, 1.0f);
   EXPECT_EQ(d.back_face, BackFace::Cull);
-  EXPECT_TRUE(s.lights.empty());  // an emissive surface: no default light rig
+  EXPECT_TRUE(s.lights.empty());
 }
 
-TEST(GltfLights, DefaultRigOnlyWithoutLightsAndEmitters) {
+TEST(GltfLights, DefaultEnvironmentWithoutPunctualLightsEvenWithEmitters) {
   GltfFixture f;
   f.triangle_mesh(triangle);
   f.root({{"mesh", 0}});
-  EXPECT_EQ(load(f, "rig").lights.size(), 2u);
+  const Scene lit = load(f, "rig");
+  EXPECT_TRUE(lit.lights.empty());
+  EXPECT_TRUE(lit.environment.enabled);
+  EXPECT_EQ(lit.environment.source, "built-in studio");
   GltfOptions off;
   off.default_lights = false;
-  EXPECT_TRUE(load(f, "norig", off).lights.empty());
+  EXPECT_FALSE(load(f, "norig", off).environment.enabled);
+  // an emissive surface (a decal) does not switch it off; a punctual light does
+  f.j["materials"].push_back({{"emissiveFactor", {1, 1, 1}}});
+  f.j["meshes"][0]["primitives"][0]["material"] = 0;
+  EXPECT_TRUE(load(f, "emissive").environment.enabled);
+  f.j["extensions"]["KHR_lights_punctual"]["lights"].push_back({{"type", "point"}, {"intensity", 5}});
+  f.root({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  EXPECT_FALSE(load(f, "lamp").environment.enabled);
 }
 
 TEST(GltfExtensions, UnsupportedRequiredExtensionIsAnError) {

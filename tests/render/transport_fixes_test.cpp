@@ -41,7 +41,9 @@ Scene scene_from_json(const std::string& text) {
 
 Scene scene_from_gltf(const GltfFixture& f) {
   set_warnings_enabled(false);
-  Scene s = parse_gltf(f.text(), "test.gltf", ".");
+  GltfOptions options;
+  options.default_lights = false;  // the fixtures bring their own lights
+  Scene s = parse_gltf(f.text(), "test.gltf", ".", options);
   set_warnings_enabled(true);
   s.render.width = s.render.height = 4;  // glTF files carry no render settings
   s.render.spp = 4;

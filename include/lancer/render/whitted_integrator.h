@@ -78,7 +78,10 @@ class WhittedIntegrator {
   Rgb direct_light(const ShadingPoint& sp, const Bsdf& bsdf, float lobe_count, Sampler& sampler, RayCounts& counts) const;
   Rgb light_contribution(const ShadingPoint& sp, const Bsdf& bsdf, const LightSample& ls, float pick_pdf, float lobe_count,
                          RayCounts& counts) const;
-  float emission_mis_weight(const PendingRay& pr, const SurfaceInteraction& si) const;
+  /// The MIS weight of light `index` found by lobe ray pr (at hit si, or escaping when null).
+  float light_mis_weight(const PendingRay& pr, int32_t index, const SurfaceInteraction* si) const;
+  /// Background or environment radiance along an escaping ray (with its MIS weight).
+  Rgb escaped_radiance(const PendingRay& pr) const;
 
   int lobe_samples(const PendingRay& pr) const;
   /// The part of the pixel a cut path of this weight would have brought (for the truncation report).

@@ -4,6 +4,7 @@
 #include "lancer/accel/embree_accel.h"
 #include "lancer/core/ray.h"
 #include "lancer/scene/camera.h"
+#include "lancer/scene/environment.h"
 #include "lancer/light/light.h"
 #include "lancer/scene/interaction.h"
 #include "lancer/scene/light.h"
@@ -60,6 +61,7 @@ class Scene {
   std::vector<Shape> shapes;
   Camera camera;
   RenderSettings render;
+  Environment environment;  // enabled: escaping rays see it and it lights the scene
 
   SceneSummary summary() const;
 
@@ -76,6 +78,7 @@ class Scene {
   const std::vector<uint32_t>& area_lights() const;     // indices into render_lights()
   const std::vector<float>& area_light_power_cdf() const;  // cumulative power of area_lights(), normalised
   int32_t light_of_object(uint32_t object) const;       // index into render_lights(), or -1
+  int32_t environment_light() const;                    // index into render_lights(), or -1
   const CameraRays& camera_rays() const;
   /// Whether rays need a time: something moves during a shutter interval of non-zero length.
   bool has_motion() const;

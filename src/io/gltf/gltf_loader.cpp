@@ -9,6 +9,7 @@
 #include "io/gltf/gltf_mesh_tangents.h"
 #include "lancer/core/error.h"
 #include "lancer/core/log.h"
+#include "lancer/io/environment_loader.h"
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -247,34 +248,14 @@ Camera framing_camera(const Scene& scene) {
   return cam;
 }
 
-/// The default light rig for files without lights: a key light from above-left of the camera,
-/// a dimmer fill from the camera, and a dim constant background.
-void add_default_lights(Scene& scene, const std::string& file) {
-  const DVec3 forward = glm::normalize(scene.camera.look_at - scene.camera.position);
-  const DVec3 right = glm::normalize(glm::cross(forward, scene.camera.up));
-  const DVec3 up = glm::cross(right, forward);
-  Light key;
-  key.name = "default key";
-  key.kind = LightKind::Directional;
-  key.direction = glm::normalize(forward - 0.8 * up + 0.6 * right);
-  key.intensity = Rgb(2.5f);
-  Light fill;
-  fill.name = "default fill";
-  fill.kind = LightKind::Directional;
-  fill.direction = forward;
-  fill.intensity = Rgb(0.6f);
-  scene.lights.push_back(key);
-  scene.lights.push_back(fill);
-  scene.render.background = Rgb(0.18f);
-  warn_once("gltf-default-lights", fmt::format("{}: no lights and no emissive surfaces: added the default light rig "
-                                               "(key and fill directional lights, background 0.18); --no-default-lights turns it off",
+/// The default lighting for files without punctual lights (most glTF files are made for viewers
+/// that light them with an environment): the built-in studio environment. Emissive surfaces do
+/// not switch it off: a decal is not a light that shows the model.
+void add_default_lighting(Scene& scene, const std::string& file) {
+  scene.environment = studio_environment();
+  warn_once("gltf-default-lights", fmt::format("{}: no KHR_lights_punctual lights: lit by lancer's built-in studio environment "
+                                               "(docs/gltf.md); --no-default-lights turns it off",
                                                file));
-}
-
-bool has_emitters(const Scene& scene) {
-  for (const Shape& s : scene.shapes)
-    if (scene.materials[s.material].emits()) return true;
-  return false;
 }
 
 }  // namespace
@@ -319,7 +300,7 @@ Scene build_scene(const tinygltf::Model& model, const std::string& path, const G
   } else {
     scene.camera = framing_camera(scene);
   }
-  if (options.default_lights && scene.lights.empty() && !has_emitters(scene)) add_default_lights(scene, path);
+  if (options.default_lights && scene.lights.empty()) add_default_lighting(scene, path);
   return scene;
 }
 
