@@ -1,0 +1,199 @@
+// The direction-sampler chi-square test: histogram, expected counts, Pearson's test, integral,
+// per-sample pdf and weight checks, and a readable report with the tables when it fails.
+#include "support/chi2.h"
+
+#include "support/chi_square.h"
+#include "support/counter_rng.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+
+namespace lancer::test {
+namespace {
+
+std::string format(const char* fmt, auto... args) {
+  char text[1024];
+  std::snprintf(text, sizeof text, fmt, args...);
+  return text;
+}
+
+bool close(double a, double b, double tolerance) {
+  return std::abs(a - b) <= tolerance * std::max(std::abs(a), std::abs(b)) + 1e-300;
+}
+
+/// Standardised residual of a cell: (observed - expected) / sqrt(expected).
+double residual(double observed, double expected) { return (observed - expected) / std::sqrt(std::max(expected, 1.0)); }
+
+/// One character per cell, rings as rows (from the axis), sectors as columns.
+std::string residual_map(const SphericalGrid& grid, const std::vector<double>& observed, const std::vector<double>& expected) {
+  std::string map = "residual map (rows: rings from the axis, columns: phi sectors; '.' |z| < 2, '+'/'-' 2-4, "
+                    "'#'/'=' > 4 sigma, ' ' nothing expected or seen):\n";
+  for (int ring = 0; ring < grid.rings(); ++ring) {
+    map += format("  %7.3f deg |", 2.0 * std::asin(std::sqrt(0.5 * grid.ring_edge(ring + 1))) * 180.0 / M_PI);
+    for (int sector = 0; sector < grid.sectors(); ++sector) {
+      const size_t c = size_t(ring * grid.sectors() + sector);
+      const double z = residual(observed[c], expected[c]);
+      char ch = '.';
+      if (expected[c] < 0.5 && observed[c] == 0.0) ch = ' ';
+      else if (z >= 4.0) ch = '#';
+      else if (z >= 2.0) ch = '+';
+      else if (z <= -4.0) ch = '=';
+      else if (z <= -2.0) ch = '-';
+      map += ch;
+    }
+    map += "|\n";
+  }
+  return map;
+}
+
+std::string worst_cells(const SphericalGrid& grid, const std::vector<double>& observed, const std::vector<double>& expected) {
+  std::vector<size_t> order(observed.size());
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return std::abs(residual(observed[a], expected[a])) > std::abs(residual(observed[b], expected[b]));
+  });
+  std::string text = "largest residuals:\n";
+  for (size_t k = 0; k < std::min<size_t>(12, order.size()); ++k) {
+    const size_t c = order[k];
+    const std::string where = c + 1 == observed.size() ? std::string("sampler failures") : grid.describe(int(c));
+    text += format("  %-48s observed %10.0f expected %12.2f  z %+7.2f\n", where.c_str(), observed[c], expected[c],
+                   residual(observed[c], expected[c]));
+  }
+  return text;
+}
+
+std::string write_tables(const SphericalGrid& grid, const Chi2Result& r, const std::string& name) {
+  const char* dir = std::getenv("LANCER_CHI2_DIR");
+  std::error_code ec;
+  const std::filesystem::path folder = dir ? std::filesystem::path(dir) : std::filesystem::temp_directory_path(ec) / "lancer-chi2";
+  std::filesystem::create_directories(folder, ec);
+  std::string file = name;
+  for (char& c : file)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.') c = '_';
+  const std::filesystem::path path = folder / (file + ".csv");
+  std::ofstream out(path);
+  if (!out) return "";
+  out << "cell,ring,sector,description,observed,expected\n";
+  for (int c = 0; c < grid.cells(); ++c)
+    out << c << ',' << c / grid.sectors() << ',' << c % grid.sectors() << ",\"" << grid.describe(c) << "\","
+        << r.observed[size_t(c)] << ',' << r.expected[size_t(c)] << '\n';
+  out << grid.cells() << ",,,\"sampler failures\"," << r.observed.back() << ',' << r.expected.back() << '\n';
+  return path.string();
+}
+
+std::string vec(const DVec3& w) { return format("(%.6f, %.6f, %.6f)", w.x, w.y, w.z); }
+
+}  // namespace
+
+Chi2Result chi2_direction_test(const SphericalGrid& grid, const DirectionSampler& sample, const DirectionFunction& density,
+                               const Chi2Options& options) {
+  Chi2Result r;
+  const double n = double(options.samples);
+  r.samples = options.samples;
+  r.observed.assign(size_t(grid.cells()) + 1, 0.0);
+  double worst_pdf = 0.0, worst_weight = 0.0;
+
+  // histogram, and the per-sample checks
+  for (uint64_t i = 0; i < options.samples; ++i) {
+    const std::array<float, 4> u = uniforms4(i, options.seed);
+    const std::optional<DirectionSample> s = sample(Vec2(u[0], u[1]), u[2]);
+    if (!s) {
+      r.observed.back() += 1.0;
+      continue;
+    }
+    ++r.accepted;
+    const DVec3 wf(s->w);
+    const double length = glm::length(wf);
+    if (!std::isfinite(length) || std::abs(length - 1.0) > 1e-4 || !(s->pdf > 0.0) || !std::isfinite(s->pdf)) {
+      if (r.invalid++ == 0) r.failures.push_back(format("invalid sample %llu: w %s, pdf %g", (unsigned long long)i, vec(wf).c_str(), s->pdf));
+      continue;
+    }
+    const DVec3 w = wf / length;
+    r.observed[size_t(grid.cell_of(w))] += 1.0;
+    const double p = density(w);
+    if (!close(s->pdf, p, options.pdf_tolerance)) {
+      ++r.pdf_mismatches;
+      const double err = p > 0.0 ? std::abs(s->pdf / p - 1.0) : INFINITY;
+      if (r.pdf_mismatches == 1 || err > worst_pdf) {
+        worst_pdf = err;
+        r.worst_pdf = format("sample %llu: w %s, reported pdf %.8g, density %.8g", (unsigned long long)i, vec(w).c_str(), s->pdf, p);
+      }
+    }
+    if (s->weight && options.value) {
+      const double expected_weight = options.value(w) / s->pdf;
+      if (!close(*s->weight, expected_weight, options.weight_tolerance)) {
+        ++r.weight_mismatches;
+        const double err = std::abs(*s->weight - expected_weight) / std::max(std::abs(expected_weight), 1e-300);
+        if (r.weight_mismatches == 1 || err > worst_weight) {
+          worst_weight = err;
+          r.worst_weight = format("sample %llu: w %s, weight %.8g, value / pdf %.8g", (unsigned long long)i, vec(w).c_str(),
+                                  *s->weight, expected_weight);
+        }
+      }
+    }
+  }
+
+  // expected counts: the density over each cell, to a fraction of each cell's standard deviation
+  QuadratureOptions quadrature = options.quadrature;
+  const double accuracy = options.quadrature_accuracy;
+  quadrature.tolerance = [n, accuracy](double estimate) { return accuracy * std::sqrt(std::max(n * estimate, 1.0)) / n; };
+  const CellIntegrals cells = integrate_cells(grid, density, quadrature);
+  r.expected.resize(r.observed.size());
+  for (size_t c = 0; c < cells.value.size(); ++c) {
+    r.expected[c] = n * cells.value[c];
+    r.integral += cells.value[c];
+    r.integral_error += cells.error[c];
+  }
+  r.expected.back() = std::max(0.0, n * (1.0 - r.integral));
+  r.unconverged_cells = cells.unconverged;
+  r.evaluations = cells.evaluations;
+
+  // Pearson's test over the cells and the failures
+  const PearsonResult pearson = pearson_test(r.observed, r.expected, options.min_expected);
+  r.statistic = pearson.statistic;
+  r.dof = pearson.dof;
+  r.pooled_in = pearson.pooled_in;
+  r.pooled_out = pearson.pooled_out;
+  r.stray = pearson.stray;
+  r.p_value = pearson.p_value;
+  r.threshold = sidak_significance(options.significance, options.test_count);
+
+  if (r.dof < 1) r.failures.push_back("no degrees of freedom: the grid is too coarse for this density (or nothing was sampled)");
+  if (!(r.p_value >= r.threshold)) r.failures.push_back(format("chi-square rejects: p-value %.3g < %.3g", r.p_value, r.threshold));
+  if (r.stray > options.max_stray_fraction * n)
+    r.failures.push_back(format("%.0f samples in cells where the density integrates to 0", r.stray));
+  if (options.total_probability && std::abs(r.integral - *options.total_probability) > options.integral_tolerance)
+    r.failures.push_back(format("the density integrates to %.6f, not %.6f", r.integral, *options.total_probability));
+  if (r.integral > 1.0 + options.integral_tolerance) r.failures.push_back(format("the density integrates to %.6f > 1", r.integral));
+  const double allowed = options.max_mismatch_fraction * n;
+  if (double(r.pdf_mismatches) > allowed)
+    r.failures.push_back(format("%llu samples report a pdf that differs from the density by more than %g (worst: %s)",
+                                (unsigned long long)r.pdf_mismatches, options.pdf_tolerance, r.worst_pdf.c_str()));
+  if (double(r.weight_mismatches) > allowed)
+    r.failures.push_back(format("%llu samples have weight != value / pdf (worst: %s)", (unsigned long long)r.weight_mismatches,
+                                r.worst_weight.c_str()));
+
+  r.summary = format("%s: chi2 %.1f, dof %d, p %.3g (threshold %.2g); %llu samples, %.4f accepted; integral %.6f; pooled %d -> %d; "
+                     "pdf/weight mismatches %llu/%llu; quadrature %llu evaluations%s",
+                     options.name.c_str(), r.statistic, r.dof, r.p_value, r.threshold, (unsigned long long)r.samples,
+                     double(r.accepted) / n, r.integral, r.pooled_in, r.pooled_out, (unsigned long long)r.pdf_mismatches,
+                     (unsigned long long)r.weight_mismatches, (unsigned long long)r.evaluations,
+                     r.unconverged_cells ? format(", %d cells not converged", r.unconverged_cells).c_str() : "");
+  r.report = r.summary + "\n";
+  const char* dump = std::getenv("LANCER_CHI2_DUMP");
+  if (!r.passed() || (dump && std::string(dump) == "1")) r.table_file = write_tables(grid, r, options.name);
+  if (!r.passed()) {
+    for (const std::string& f : r.failures) r.report += "  FAIL: " + f + "\n";
+    r.report += worst_cells(grid, r.observed, r.expected);
+    r.report += residual_map(grid, r.observed, r.expected);
+    if (!r.table_file.empty()) r.report += "tables: " + r.table_file + "\n";
+  }
+  return r;
+}
+
+}  // namespace lancer::test
