@@ -16,6 +16,11 @@
 namespace lancer::test {
 namespace {
 
+/// The minimum depth of the second look at a suspicious cell (see below): 4^5 rectangles, each
+/// 1/32 of the cell on a side; a third look, at 4^7, when the second did not converge.
+constexpr int deep_min_depth = 5;
+constexpr int max_refined_cells = 24;
+
 std::string format(const char* fmt, auto... args) {
   char text[1024];
   std::snprintf(text, sizeof text, fmt, args...);
@@ -93,13 +98,16 @@ std::string vec(const DVec3& w) { return format("(%.6f, %.6f, %.6f)", w.x, w.y, 
 Chi2Result chi2_direction_test(const SphericalGrid& grid, const DirectionSampler& sample, const DirectionFunction& density,
                                const Chi2Options& options) {
   Chi2Result r;
-  const double n = double(options.samples);
-  r.samples = options.samples;
+  // LANCER_CHI2_SCALE=k draws k times the samples (to look closer at a suspicious case)
+  const char* scale = std::getenv("LANCER_CHI2_SCALE");
+  const uint64_t samples = scale ? uint64_t(double(options.samples) * std::max(std::atof(scale), 1e-3)) : options.samples;
+  const double n = double(samples);
+  r.samples = samples;
   r.observed.assign(size_t(grid.cells()) + 1, 0.0);
   double worst_pdf = 0.0, worst_weight = 0.0;
 
   // histogram, and the per-sample checks
-  for (uint64_t i = 0; i < options.samples; ++i) {
+  for (uint64_t i = 0; i < samples; ++i) {
     const std::array<float, 4> u = uniforms4(i, options.seed);
     const std::optional<DirectionSample> s = sample(Vec2(u[0], u[1]), u[2]);
     if (!s) {
@@ -107,7 +115,7 @@ Chi2Result chi2_direction_test(const SphericalGrid& grid, const DirectionSampler
       continue;
     }
     ++r.accepted;
-    const DVec3 wf(s->w);
+    const DVec3 wf = s->w;
     const double length = glm::length(wf);
     if (!std::isfinite(length) || std::abs(length - 1.0) > 1e-4 || !(s->pdf > 0.0) || !std::isfinite(s->pdf)) {
       if (r.invalid++ == 0) r.failures.push_back(format("invalid sample %llu: w %s, pdf %g", (unsigned long long)i, vec(wf).c_str(), s->pdf));
@@ -116,15 +124,23 @@ Chi2Result chi2_direction_test(const SphericalGrid& grid, const DirectionSampler
     const DVec3 w = wf / length;
     r.observed[size_t(grid.cell_of(w))] += 1.0;
     const double p = density(w);
-    if (!close(s->pdf, p, options.pdf_tolerance)) {
+    if (p == 0.0) {
+      // the sample's direction misses the density's support: a bug, or (for a light) a direction
+      // that grazes the edge and misses it in double precision after rounding to float
+      if (r.edge_misses++ == 0) r.first_edge_miss = format("sample %llu: w %s, reported pdf %.8g, density 0", (unsigned long long)i, vec(w).c_str(), s->pdf);
+      if (!s->point_pdf) continue;
+    }
+    const double reference = s->point_pdf ? *s->point_pdf : p;
+    if (!close(s->pdf, reference, options.pdf_tolerance)) {
       ++r.pdf_mismatches;
-      const double err = p > 0.0 ? std::abs(s->pdf / p - 1.0) : INFINITY;
+      const double err = reference > 0.0 ? std::abs(s->pdf / reference - 1.0) : INFINITY;
       if (r.pdf_mismatches == 1 || err > worst_pdf) {
         worst_pdf = err;
-        r.worst_pdf = format("sample %llu: w %s, reported pdf %.8g, density %.8g", (unsigned long long)i, vec(w).c_str(), s->pdf, p);
+        r.worst_pdf = format("sample %llu: w %s, reported pdf %.8g, density %.8g%s", (unsigned long long)i, vec(w).c_str(), s->pdf,
+                             reference, s->point_pdf ? " (at the sample's point)" : "");
       }
     }
-    if (s->weight && options.value) {
+    if (s->weight && options.value && p > 0.0) {
       const double expected_weight = options.value(w) / s->pdf;
       if (!close(*s->weight, expected_weight, options.weight_tolerance)) {
         ++r.weight_mismatches;
@@ -139,19 +155,48 @@ Chi2Result chi2_direction_test(const SphericalGrid& grid, const DirectionSampler
   }
 
   // expected counts: the density over each cell, to a fraction of each cell's standard deviation
+  // (the observed count is a second estimate of the cell's size: it only sets the accuracy)
   QuadratureOptions quadrature = options.quadrature;
   const double accuracy = options.quadrature_accuracy;
-  quadrature.tolerance = [n, accuracy](double estimate) { return accuracy * std::sqrt(std::max(n * estimate, 1.0)) / n; };
-  const CellIntegrals cells = integrate_cells(grid, density, quadrature);
-  r.expected.resize(r.observed.size());
-  for (size_t c = 0; c < cells.value.size(); ++c) {
-    r.expected[c] = n * cells.value[c];
-    r.integral += cells.value[c];
-    r.integral_error += cells.error[c];
+  quadrature.tolerance = [&](int cell, double estimate) {
+    return accuracy * std::sqrt(std::max({n * estimate, r.observed[size_t(cell)], 1.0})) / n;
+  };
+  std::vector<CellIntegral> cells;
+  for (int c = 0; c < grid.cells(); ++c) cells.push_back(integrate_cell(grid, density, c, quadrature));
+  // cells with samples where the first pass found (almost) nothing, or far from what it found:
+  // maybe a feature smaller than its 4^min_depth rectangles (a light's corner, the tip of a
+  // grazing sliver) that both of its estimates missed alike; look again, finer, before believing
+  // it (the worst max_refined_cells of them: more than that is no quadrature slip)
+  auto z = [&](int c) { return std::abs(residual(r.observed[size_t(c)], n * cells[size_t(c)].value)); };
+  auto suspicious = [&](int c) { return (n * cells[size_t(c)].value < 1.0 && r.observed[size_t(c)] > 0.0) || z(c) > 3.0; };
+  std::vector<int> doubtful;
+  for (int c = 0; c < grid.cells(); ++c)
+    if (suspicious(c)) doubtful.push_back(c);
+  std::sort(doubtful.begin(), doubtful.end(), [&](int a, int b) { return z(a) > z(b); });
+  if (doubtful.size() > size_t(max_refined_cells)) doubtful.resize(size_t(max_refined_cells));
+  for (int c : doubtful) {
+    CellIntegral& cell = cells[size_t(c)];
+    for (int depth = deep_min_depth; depth <= deep_min_depth + 2 && suspicious(c); depth += 2) {
+      if (depth > deep_min_depth && cell.converged) break;  // a converged fine look is believed
+      QuadratureOptions deeper = quadrature;
+      deeper.min_depth = std::max(quadrature.min_depth, depth);
+      deeper.max_depth = std::max(quadrature.max_depth, depth + 4);
+      const uint64_t before = cell.evaluations;
+      cell = integrate_cell(grid, density, c, deeper);
+      cell.evaluations += before;
+      ++r.refined_cells;
+    }
   }
-  r.expected.back() = std::max(0.0, n * (1.0 - r.integral));
-  r.unconverged_cells = cells.unconverged;
-  r.evaluations = cells.evaluations;
+  r.expected.resize(r.observed.size());
+  for (int c = 0; c < grid.cells(); ++c) {
+    const CellIntegral& cell = cells[size_t(c)];
+    r.expected[size_t(c)] = n * cell.value;
+    r.integral += cell.value;
+    r.integral_error += cell.error;
+    r.evaluations += cell.evaluations;
+    if (!cell.converged) ++r.unconverged_cells;
+  }
+  r.expected.back() = std::max(0.0, n * (1.0 - options.total_probability.value_or(r.integral)));
 
   // Pearson's test over the cells and the failures
   const PearsonResult pearson = pearson_test(r.observed, r.expected, options.min_expected);
@@ -170,6 +215,9 @@ Chi2Result chi2_direction_test(const SphericalGrid& grid, const DirectionSampler
   if (options.total_probability && std::abs(r.integral - *options.total_probability) > options.integral_tolerance)
     r.failures.push_back(format("the density integrates to %.6f, not %.6f", r.integral, *options.total_probability));
   if (r.integral > 1.0 + options.integral_tolerance) r.failures.push_back(format("the density integrates to %.6f > 1", r.integral));
+  if (double(r.edge_misses) > options.max_edge_miss_fraction * n)
+    r.failures.push_back(format("%llu samples in directions where the density is 0 (first: %s)", (unsigned long long)r.edge_misses,
+                                r.first_edge_miss.c_str()));
   const double allowed = options.max_mismatch_fraction * n;
   if (double(r.pdf_mismatches) > allowed)
     r.failures.push_back(format("%llu samples report a pdf that differs from the density by more than %g (worst: %s)",
@@ -179,10 +227,11 @@ Chi2Result chi2_direction_test(const SphericalGrid& grid, const DirectionSampler
                                 r.worst_weight.c_str()));
 
   r.summary = format("%s: chi2 %.1f, dof %d, p %.3g (threshold %.2g); %llu samples, %.4f accepted; integral %.6f; pooled %d -> %d; "
-                     "pdf/weight mismatches %llu/%llu; quadrature %llu evaluations%s",
+                     "pdf/weight mismatches %llu/%llu, edge misses %llu; quadrature %llu evaluations, %d cells refined%s",
                      options.name.c_str(), r.statistic, r.dof, r.p_value, r.threshold, (unsigned long long)r.samples,
                      double(r.accepted) / n, r.integral, r.pooled_in, r.pooled_out, (unsigned long long)r.pdf_mismatches,
-                     (unsigned long long)r.weight_mismatches, (unsigned long long)r.evaluations,
+                     (unsigned long long)r.weight_mismatches, (unsigned long long)r.edge_misses, (unsigned long long)r.evaluations,
+                     r.refined_cells,
                      r.unconverged_cells ? format(", %d cells not converged", r.unconverged_cells).c_str() : "");
   r.report = r.summary + "\n";
   const char* dump = std::getenv("LANCER_CHI2_DUMP");

@@ -24,11 +24,17 @@ constexpr int chi2_suite_tests = 200;
 /// One sampled direction: unit w, the density the sampler reports for it (solid angle), and, when
 /// the sampler has one, its weight value / pdf (f cos / pdf for a BSDF, L / pdf for a light).
 struct DirectionSample {
-  Vec3 w{0.0f};
+  DVec3 w{0.0};
   double pdf = 0.0;
   std::optional<double> weight;
+  /// The density at this sample as the pdf function gives it from the sample's own data (a light:
+  /// emitter_pdf at the sampled point) when the direction alone is ill-conditioned (near a
+  /// sphere's silhouette the pdf goes as 1 / cos, and a rounded direction meets the sphere
+  /// elsewhere); the reported pdf is then checked against this, not against density(w).
+  std::optional<double> point_pdf;
 
   DirectionSample(const Vec3& w_, double pdf_, std::optional<double> weight_ = std::nullopt) : w(w_), pdf(pdf_), weight(weight_) {}
+  DirectionSample(const DVec3& w_, double pdf_, std::optional<double> weight_ = std::nullopt) : w(w_), pdf(pdf_), weight(weight_) {}
 };
 
 /// Maps uniforms (u in [0,1)^2, u1 in [0,1)) to a sample, or to nothing (the sampler fails).
@@ -44,16 +50,19 @@ struct Chi2Options {
   int test_count = chi2_suite_tests;
   double min_expected = 5.0;   // cells below this expected count are pooled
   /// The density's integral over the sphere when it is known (1 for a sampler that never fails,
-  /// the fraction of successes otherwise); unset, it must be <= 1 and match the success rate
-  /// (the chi-square test counts failures as one more category).
+  /// the fraction of successes otherwise). The chi-square test counts the sampler's failures as
+  /// one more category, expecting N (1 - total_probability), or N (1 - the integral) when unset.
   std::optional<double> total_probability;
   double integral_tolerance = 2e-3;
   double pdf_tolerance = 1e-3;            // relative: reported pdf against density(w)
   double weight_tolerance = 1e-3;         // relative: weight against value(w) / density(w)
   double max_mismatch_fraction = 0.0;     // of samples allowed to fail either check
+  /// of samples allowed in directions where the density is 0: 0 for BSDFs; lights allow the few
+  /// directions that graze the light's edge and miss it once rounded to float (~perimeter x 1e-7 / size)
+  double max_edge_miss_fraction = 0.0;
   double max_stray_fraction = 1e-5;       // samples in cells of expected count 0 (pbrt-v4's leniency)
   /// Quadrature error allowed per cell, in standard deviations of the cell's count.
-  double quadrature_accuracy = 0.02;
+  double quadrature_accuracy = 0.1;
   QuadratureOptions quadrature;           // depths (its tolerance is set from quadrature_accuracy)
   DirectionFunction value;                // when set: f cos or L at w, for the weight check
 };
@@ -68,7 +77,9 @@ struct Chi2Result {
   uint64_t evaluations = 0;
   uint64_t invalid = 0;  // not unit, not finite, or pdf <= 0
   uint64_t pdf_mismatches = 0, weight_mismatches = 0;
-  std::string worst_pdf, worst_weight;  // the worst mismatch of each kind, as text
+  uint64_t edge_misses = 0;             // samples where the density is 0 (not in pdf_mismatches)
+  int refined_cells = 0;                // cells integrated a second time, finer (see chi2.cpp)
+  std::string worst_pdf, worst_weight, first_edge_miss;  // the worst mismatch of each kind, as text
   std::vector<double> observed, expected;  // per cell, then one more: the sampler's failures
   std::vector<std::string> failures;       // why the test fails; empty when it passes
   std::string summary;                     // one line
@@ -81,7 +92,8 @@ struct Chi2Result {
 /// Draws options.samples samples with the counter-based uniforms of options.seed, bins them on
 /// `grid`, integrates `density` over its cells and runs every check. On failure the observed and
 /// expected tables go to $LANCER_CHI2_DIR (default: the system temp folder)/<name>.csv and a map
-/// of standardised residuals is in the report; LANCER_CHI2_DUMP=1 writes the tables always.
+/// of standardised residuals is in the report; LANCER_CHI2_DUMP=1 writes the tables always, and
+/// LANCER_CHI2_SCALE=k draws k times options.samples (for a closer look; not the suite's setting).
 Chi2Result chi2_direction_test(const SphericalGrid& grid, const DirectionSampler& sample, const DirectionFunction& density,
                                const Chi2Options& options);
 

@@ -37,6 +37,7 @@ DirectionSampler cosine_sampler() {
 Chi2Result run(const std::string& name, const SphericalGrid& grid, const DirectionSampler& s, const DirectionFunction& pdf,
                Chi2Options o = {}) {
   o.name = name;
+  if (o.samples == Chi2Options{}.samples) o.samples = 100000;
   const Chi2Result r = chi2_direction_test(grid, s, pdf, o);
   std::printf("%s\n", r.summary.c_str());
   return r;
@@ -170,6 +171,7 @@ TEST(Chi2Harness, SamplesWhereTheDensityIsZeroFail) {
   const Chi2Result r = run("cosine-leaky", SphericalGrid::uniform(10, 20), leaky, cosine_density, o);
   EXPECT_FALSE(r.passed());
   EXPECT_NEAR(r.stray, 0.01 * double(r.samples), 0.002 * double(r.samples));
+  EXPECT_EQ(double(r.edge_misses), r.stray);
   EXPECT_NE(r.report.find("integrates to 0"), std::string::npos) << r.report;
 }
 

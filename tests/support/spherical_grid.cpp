@@ -99,6 +99,25 @@ SphericalGrid SphericalGrid::cap(const DVec3& axis, double cap_angle, int n_inne
   return SphericalGrid(axis, std::move(edges), sectors);
 }
 
+SphericalGrid SphericalGrid::band(const DVec3& axis, double cos_lo, double cos_hi, int n_band, int sectors) {
+  std::vector<double> edges = {0.0};
+  const double lo = std::max(1.0 - cos_hi, 1e-12), hi = std::min(1.0 - cos_lo, 2.0 - 1e-12);
+  for (int i = 0; i <= n_band; ++i) edges.push_back(lo + (hi - lo) * i / n_band);
+  edges.push_back(2.0);
+  return SphericalGrid(axis, std::move(edges), sectors);
+}
+
+SphericalGrid SphericalGrid::around(const DVec3& x, const std::vector<DVec3>& outline, int n_inner, int sectors) {
+  DVec3 mean(0.0);
+  for (const DVec3& p : outline) mean += glm::normalize(p - x);
+  const DVec3 axis = glm::normalize(mean);
+  double widest = 0.0;
+  for (const DVec3& p : outline) widest = std::max(widest, std::acos(std::clamp(glm::dot(axis, glm::normalize(p - x)), -1.0, 1.0)));
+  const double cap_angle = 1.05 * widest;
+  if (cap_angle > 75.0 * M_PI / 180.0) return uniform(n_inner, sectors, axis);
+  return cap(axis, cap_angle, n_inner, 2, sectors);
+}
+
 int SphericalGrid::cell_of(const DVec3& w) const {
   const DVec3 d = w - m_z;
   const double omc = std::clamp(0.5 * glm::dot(d, d), 0.0, 2.0);  // |w - z|^2 / 2 = 1 - cos
@@ -123,36 +142,37 @@ std::string SphericalGrid::describe(int cell) const {
   return text;
 }
 
-CellIntegrals integrate_cells(const SphericalGrid& grid, const std::function<double(const DVec3&)>& density,
-                              const QuadratureOptions& options) {
-  CellIntegrals out;
-  out.value.resize(size_t(grid.cells()));
-  out.error.resize(size_t(grid.cells()));
-  const double dphi = two_pi / grid.sectors();
-  // the nodes stay a relative 1e-6 inside each cell (and the sum is rescaled), so that a
+CellIntegral integrate_cell(const SphericalGrid& grid, const std::function<double(const DVec3&)>& density, int cell,
+                            const QuadratureOptions& options) {
+  // the nodes stay a relative 1e-6 inside the cell (and the sum is rescaled), so that a
   // discontinuity on a cell edge (the horizon, phi = 0) is seen on the right side: Mitsuba's
   // chi2.py nudges its nodes for the same reason
   constexpr double inset = 1e-6, rescale = 1.0 / ((1.0 - 2.0 * inset) * (1.0 - 2.0 * inset));
-  for (int ring = 0; ring < grid.rings(); ++ring) {
-    const double width = grid.ring_edge(ring + 1) - grid.ring_edge(ring);
-    const double u0 = grid.ring_edge(ring) + inset * width, du = (1.0 - 2.0 * inset) * width;
-    for (int sector = 0; sector < grid.sectors(); ++sector) {
-      Cubature c{grid, density, options};
-      const double v0 = dphi * (sector + inset), dv = dphi * (1.0 - 2.0 * inset);
-      double f3[3][3], whole = 0.0;
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
-          f3[i][j] = c.f(u0 + 0.5 * du * i, v0 + 0.5 * dv * j);
-          whole += (i == 1 ? 4.0 : 1.0) * (j == 1 ? 4.0 : 1.0) * f3[i][j];
-        }
-      whole *= du * dv / 36.0;
-      const double value = c.refine(u0, v0, du, dv, f3, whole, options.tolerance(std::abs(whole)), 0);
-      const size_t cell = size_t(ring * grid.sectors() + sector);
-      out.value[cell] = std::max(value * rescale, 0.0);
-      out.error[cell] = c.error * rescale;
-      out.evaluations += c.evaluations;
-      if (c.unconverged) ++out.unconverged;
+  const int ring = cell / grid.sectors(), sector = cell % grid.sectors();
+  const double dphi = two_pi / grid.sectors(), width = grid.ring_edge(ring + 1) - grid.ring_edge(ring);
+  const double u0 = grid.ring_edge(ring) + inset * width, du = (1.0 - 2.0 * inset) * width;
+  const double v0 = dphi * (sector + inset), dv = dphi * (1.0 - 2.0 * inset);
+  Cubature c{grid, density, options};
+  double f3[3][3], whole = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      f3[i][j] = c.f(u0 + 0.5 * du * i, v0 + 0.5 * dv * j);
+      whole += (i == 1 ? 4.0 : 1.0) * (j == 1 ? 4.0 : 1.0) * f3[i][j];
     }
+  whole *= du * dv / 36.0;
+  const double value = c.refine(u0, v0, du, dv, f3, whole, options.tolerance(cell, std::abs(whole)), 0);
+  return CellIntegral{std::max(value * rescale, 0.0), c.error * rescale, !c.unconverged, c.evaluations};
+}
+
+CellIntegrals integrate_cells(const SphericalGrid& grid, const std::function<double(const DVec3&)>& density,
+                              const QuadratureOptions& options) {
+  CellIntegrals out;
+  for (int cell = 0; cell < grid.cells(); ++cell) {
+    const CellIntegral c = integrate_cell(grid, density, cell, options);
+    out.value.push_back(c.value);
+    out.error.push_back(c.error);
+    out.evaluations += c.evaluations;
+    if (!c.converged) ++out.unconverged;
   }
   return out;
 }

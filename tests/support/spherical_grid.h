@@ -22,6 +22,13 @@ class SphericalGrid {
   /// n_inner rings uniform in cos(theta) inside the cap of half-angle cap_angle (radians) about
   /// the axis, then n_outer rings uniform in cos(theta) over the rest of the sphere.
   static SphericalGrid cap(const DVec3& axis, double cap_angle, int n_inner, int n_outer, int sectors);
+  /// n_band rings uniform in cos(theta) over cos_lo <= cos(theta) <= cos_hi (a thin band: what
+  /// a planar light seen edge-on covers, about its normal), one ring on either side.
+  static SphericalGrid band(const DVec3& axis, double cos_lo, double cos_hi, int n_band, int sectors);
+  /// A grid for the directions from x to a bounded shape given by points of its outline: a cap
+  /// about their mean direction just holding them all (n_inner rings inside, 2 outside), or
+  /// rings uniform in cos(theta) over the whole sphere when the cap would pass 75 degrees.
+  static SphericalGrid around(const DVec3& x, const std::vector<DVec3>& outline, int n_inner, int sectors);
 
   int cells() const { return rings() * m_sectors; }
   int rings() const { return int(m_edges.size()) - 1; }
@@ -50,10 +57,20 @@ struct CellIntegrals {
 
 struct QuadratureOptions {
   int min_depth = 2;   // every cell is split at least into 4^min_depth rectangles (finds small features)
-  int max_depth = 10;  // the finest rectangle is 1/2^max_depth of the cell on each side
-  /// The absolute error allowed in a cell, from a first estimate of its integral.
-  std::function<double(double estimate)> tolerance = [](double estimate) { return 1e-4 * estimate + 1e-9; };
+  int max_depth = 9;   // the finest rectangle is 1/2^max_depth of the cell on each side
+  /// The absolute error allowed in a cell, from its index and a first (3 x 3-point) estimate.
+  std::function<double(int cell, double estimate)> tolerance = [](int, double estimate) { return 1e-4 * estimate + 1e-9; };
 };
+
+struct CellIntegral {
+  double value = 0.0, error = 0.0;
+  bool converged = true;
+  uint64_t evaluations = 0;
+};
+
+/// The integral over one cell (see integrate_cells).
+CellIntegral integrate_cell(const SphericalGrid& grid, const std::function<double(const DVec3&)>& density, int cell,
+                            const QuadratureOptions& options);
 
 /// Integral of density(w) over each cell of the grid, by adaptive Simpson cubature in
 /// (1 - cos theta, phi) (measure d(1 - cos theta) dphi = solid angle): each rectangle compares

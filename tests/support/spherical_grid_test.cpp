@@ -44,7 +44,7 @@ TEST(SphericalGrid, DiscontinuousCapIntegratesToItsSolidAngle) {
   const double cos_cap = std::cos(0.4);
   const SphericalGrid grid = SphericalGrid::uniform(12, 24);
   QuadratureOptions q;
-  q.tolerance = [](double estimate) { return 1e-4 * estimate + 1e-7; };
+  q.tolerance = [](int, double estimate) { return 1e-4 * estimate + 1e-7; };
   const CellIntegrals r = integrate_cells(grid, [&](const DVec3& w) { return glm::dot(w, axis) >= cos_cap ? 1.0 : 0.0; }, q);
   double total = 0.0;
   for (double v : r.value) total += v;

@@ -1,0 +1,228 @@
+// Chi-square and pdf/weight tests of today's GGX sampling (render/microfacet.h): visible-normal
+// reflection (what scatter_glossy_reflection draws) and the rough dielectric lobe that
+// scatter_rough_interface draws inline, reproduced here from the same microfacet functions.
+// Correctness kind: sampled directions against densities derived in closed form (Heitz 2018,
+// Walter et al. 2007), weights against a test-local f cos; nothing here is a golden.
+// When the material contracts land, each adapter below becomes a call of the material's
+// sample / pdf / eval; the harness calls stay.
+#include "lancer/render/microfacet.h"
+#include "lancer/render/optics.h"
+#include "support/chi2.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace lancer {
+namespace {
+
+using test::Chi2Options;
+using test::Chi2Result;
+using test::DirectionSample;
+using test::SphericalGrid;
+
+Vec3 incidence(float degrees) {
+  const float t = degrees * pi / 180.0f;
+  return Vec3(std::sin(t), 0.0f, std::cos(t));
+}
+
+// GGX terms written out again (Trowbridge-Reitz D, height-correlated Smith), for f cos
+double ggx_d(const DVec3& h, double a) {
+  if (h.z <= 0.0) return 0.0;
+  const double t = h.z * h.z * (a * a - 1.0) + 1.0;
+  return a * a / (M_PI * t * t);
+}
+double smith_lambda(const DVec3& w, double a) {
+  const double c2 = w.z * w.z, t2 = std::max(0.0, 1.0 - c2) / c2;
+  return 0.5 * (std::sqrt(1.0 + a * a * t2) - 1.0);
+}
+double smith_g2(const DVec3& wo, const DVec3& wi, double a) { return 1.0 / (1.0 + smith_lambda(wo, a) + smith_lambda(wi, a)); }
+
+/// The sphere's cells for a lobe: a cap about `axis` of half-angle `cap` (radians), finer inside.
+SphericalGrid lobe_grid(const Vec3& axis, double cap) {
+  if (cap >= M_PI) return SphericalGrid::uniform(16, 20, DVec3(axis));
+  if (axis.z < 1.0f) return SphericalGrid::cap(DVec3(axis), cap, 12, 4, 20);
+  // about the normal: the horizon (1 - cos = 1) on a ring edge, where the density drops to 0
+  const double s = std::sin(0.5 * cap), omc = 2.0 * s * s;
+  std::vector<double> edges;
+  for (int i = 0; i <= 12; ++i) edges.push_back(omc * i / 12);
+  for (int i = 1; i <= 3; ++i) edges.push_back(omc + (1.0 - omc) * i / 3);
+  edges.push_back(2.0);
+  return SphericalGrid(DVec3(axis), edges, 20);
+}
+
+Chi2Result report(const Chi2Result& r) {
+  std::printf("%s\n", r.summary.c_str());
+  return r;
+}
+
+// --- GGX reflection: h from sample_visible_normal, wi = reflect(wo, h), pdf reflection_pdf ----
+
+struct ReflectionCase {
+  float alpha, theta_degrees;
+};
+
+class GgxReflectionChi2 : public ::testing::TestWithParam<ReflectionCase> {};
+
+TEST_P(GgxReflectionChi2, DirectionsFollowReflectionPdfAndWeightsAreFcosOverPdf) {
+  const auto [alpha, theta] = GetParam();
+  const Vec3 wo = incidence(theta);
+  // the adapter: today's sampling code path (scatter_glossy_reflection), white conductor (F = 1)
+  auto sample = [&](const Vec2& u, float) -> std::optional<DirectionSample> {
+    const Vec3 h = ggx::sample_visible_normal(wo, alpha, u);
+    const Vec3 wi = reflect(wo, h);
+    if (wi.z <= 0.0f) return std::nullopt;
+    return DirectionSample(wi, ggx::reflection_pdf(wo, wi, alpha), ggx::g2(wo, wi, alpha) / ggx::g1(wo, alpha));
+  };
+  auto pdf = [&](const DVec3& w) { return double(ggx::reflection_pdf(wo, Vec3(w), alpha)); };
+  Chi2Options o;
+  o.name = "ggx-reflection-a" + std::to_string(alpha) + "-t" + std::to_string(int(theta));
+  o.samples = 200000;
+  o.seed = uint32_t(1000 * alpha + theta);
+  // f cos of a white GGX conductor: D G2 / (4 wo.z)
+  o.value = [&](const DVec3& wi) {
+    const DVec3 wod(wo);
+    if (wi.z <= 0.0) return 0.0;
+    return ggx_d(glm::normalize(wod + wi), alpha) * smith_g2(wod, wi, alpha) / (4.0 * wod.z);
+  };
+  o.weight_tolerance = 2e-3;
+  // at normal incidence wi stays above the horizon when tan^2(theta_h) < 1, which GGX's slope
+  // distribution gives with probability 1 / (1 + alpha^2)
+  if (theta == 0.0f) {
+    o.total_probability = 1.0 / (1.0 + double(alpha) * double(alpha));
+    o.integral_tolerance = 1e-4;
+  }
+  const Vec3 mirror(-wo.x, -wo.y, wo.z);
+  const double cap = alpha <= 0.06f ? 0.4 : alpha <= 0.35f ? 1.3 : M_PI;
+  const Chi2Result r = report(test::chi2_direction_test(lobe_grid(mirror, cap), sample, pdf, o));
+  EXPECT_TRUE(r.passed()) << r.report;
+}
+
+INSTANTIATE_TEST_SUITE_P(AlphaAndIncidence, GgxReflectionChi2,
+                         ::testing::Values(ReflectionCase{0.05f, 0.0f}, ReflectionCase{0.05f, 45.0f}, ReflectionCase{0.05f, 80.0f},
+                                           ReflectionCase{0.3f, 0.0f}, ReflectionCase{0.3f, 45.0f}, ReflectionCase{0.3f, 80.0f},
+                                           ReflectionCase{1.0f, 0.0f}, ReflectionCase{1.0f, 45.0f}, ReflectionCase{1.0f, 80.0f}));
+
+// --- rough dielectric: scatter_rough_interface's lobe for a plain dielectric -------------------
+// (specular 1, transmission 1, no metal part, not thin: the choice probability is then F)
+
+struct Interface {
+  float alpha, eta_i, eta_t;  // eta_i on wo's side (+z)
+};
+
+/// One lobe sample as scatter_rough_interface draws it (one of k samples; the 1/k is left out).
+std::optional<DirectionSample> sample_rough_dielectric(const Interface& m, const Vec3& wo, const Vec2& u, float u1,
+                                                       const std::function<double(const DVec3&)>& pdf) {
+  const Vec3 h = ggx::sample_visible_normal(wo, m.alpha, u);
+  const float c = glm::dot(wo, h);
+  Vec3 wt(0.0f);
+  float cos_t = 0.0f;
+  const bool transmits = refract(wo, h, m.eta_i / m.eta_t, wt, cos_t);
+  const float fr = transmits ? fresnel_dielectric(c, cos_t, m.eta_i, m.eta_t) : 1.0f;
+  const float p_reflect = fr;  // luminance(F) / (luminance(F) + luminance(1 - F))
+  if (u1 < p_reflect) {
+    const Vec3 wi = 2.0f * c * h - wo;
+    if (wi.z <= 0.0f) return std::nullopt;
+    return DirectionSample(wi, pdf(DVec3(wi)), fr * ggx::g2(wo, wi, m.alpha) / ggx::g1(wo, m.alpha) / p_reflect);
+  }
+  if (wt.z >= 0.0f) return std::nullopt;
+  return DirectionSample(wt, pdf(DVec3(wt)), (1.0f - fr) * ggx::g2(wo, wt, m.alpha) / ggx::g1(wo, m.alpha) / (1.0f - p_reflect));
+}
+
+/// The density of that sample in solid angle (Walter et al. 2007 with visible normals):
+/// reflection F D_wo(h) / (4 wo.h); transmission (1 - F) D_wo(h) eta_t^2 |wi.h| / (eta_i wo.h + eta_t wi.h)^2.
+double rough_dielectric_pdf(const Interface& m, const Vec3& wo, const DVec3& wi) {
+  const DVec3 o(wo);
+  DVec3 h;
+  if (wi.z > 0.0) {
+    h = glm::normalize(o + wi);
+  } else {
+    h = double(m.eta_i) * o + double(m.eta_t) * wi;
+    if (h.z < 0.0) h = -h;
+    h = glm::normalize(h);
+  }
+  const double oh = glm::dot(o, h), ih = glm::dot(wi, h);
+  if (oh <= 0.0) return 0.0;
+  const double vndf = ggx::visible_normal_pdf(wo, Vec3(h), m.alpha);
+  const double f = fresnel_dielectric(float(oh), m.eta_i, m.eta_t);
+  if (wi.z > 0.0) return f * vndf / (4.0 * oh);
+  if (ih >= 0.0) return 0.0;
+  const double denom = m.eta_i * oh + m.eta_t * ih;
+  return (1.0 - f) * vndf * m.eta_t * m.eta_t * std::abs(ih) / (denom * denom);
+}
+
+/// f |cos wi| (Walter's BSDF), transmission without the 1 / eta^2 of radiance transport when
+/// radiance_scaling is false (lancer's convention today: issue 14, item I).
+double rough_dielectric_fcos(const Interface& m, const Vec3& wo, const DVec3& wi, bool radiance_scaling) {
+  const DVec3 o(wo);
+  const double a = m.alpha;
+  if (wi.z > 0.0) {
+    const DVec3 h = glm::normalize(o + wi);
+    return fresnel_dielectric(float(glm::dot(o, h)), m.eta_i, m.eta_t) * ggx_d(h, a) * smith_g2(o, wi, a) / (4.0 * o.z);
+  }
+  DVec3 h = double(m.eta_i) * o + double(m.eta_t) * wi;
+  if (h.z < 0.0) h = -h;
+  h = glm::normalize(h);
+  const double oh = glm::dot(o, h), ih = glm::dot(wi, h), denom = m.eta_i * oh + m.eta_t * ih;
+  if (oh <= 0.0 || ih >= 0.0) return 0.0;
+  const double f = fresnel_dielectric(float(oh), m.eta_i, m.eta_t);
+  double ft = (1.0 - f) * ggx_d(h, a) * smith_g2(o, wi, a) * m.eta_t * m.eta_t * std::abs(ih) * oh / (o.z * denom * denom);
+  if (radiance_scaling) ft *= (m.eta_i * m.eta_i) / (m.eta_t * m.eta_t);
+  return ft;
+}
+
+struct DielectricCase {
+  Interface m;
+  float theta_degrees;
+  bool centre_on_reflection;  // the grid's cap about the mirror direction (else the refracted one)
+};
+
+class RoughDielectricChi2 : public ::testing::TestWithParam<DielectricCase> {};
+
+Chi2Result run_dielectric(const DielectricCase& c, bool radiance_scaling) {
+  const Vec3 wo = incidence(c.theta_degrees);
+  const Interface m = c.m;
+  auto pdf = [m, wo](const DVec3& w) { return rough_dielectric_pdf(m, wo, w); };
+  auto sample = [m, wo, pdf](const Vec2& u, float u1) { return sample_rough_dielectric(m, wo, u, u1, pdf); };
+  Chi2Options o;
+  o.name = "rough-dielectric-a" + std::to_string(m.alpha) + "-eta" + std::to_string(m.eta_i) + "-" + std::to_string(m.eta_t) + "-t" +
+           std::to_string(int(c.theta_degrees)) + (c.centre_on_reflection ? "-r" : "-t");
+  o.samples = 200000;
+  o.seed = uint32_t(7 + 1000 * m.alpha + c.theta_degrees);
+  o.value = [m, wo, radiance_scaling](const DVec3& w) { return rough_dielectric_fcos(m, wo, w, radiance_scaling); };
+  o.weight_tolerance = 2e-3;
+  // the cap's axis: the mirror direction, or the direction refracted about the mean normal
+  Vec3 axis(-wo.x, -wo.y, wo.z), wt;
+  float cos_t;
+  if (!c.centre_on_reflection && refract(wo, Vec3(0, 0, 1), m.eta_i / m.eta_t, wt, cos_t)) axis = wt;
+  const double cap = m.alpha <= 0.06f ? 0.4 : M_PI;
+  return report(test::chi2_direction_test(lobe_grid(axis, cap), sample, pdf, o));
+}
+
+TEST_P(RoughDielectricChi2, DirectionsFollowWalterPdfAndWeightsAreFcosOverPdf) {
+  const Chi2Result r = run_dielectric(GetParam(), false);
+  EXPECT_TRUE(r.passed()) << r.report;
+}
+
+const Interface glass_from_air{0.3f, 1.0f, 1.5f}, air_from_glass{0.3f, 1.5f, 1.0f}, smooth_glass{0.05f, 1.0f, 1.5f};
+
+INSTANTIATE_TEST_SUITE_P(
+    IorRoughnessIncidence, RoughDielectricChi2,
+    ::testing::Values(DielectricCase{glass_from_air, 0.0f, false}, DielectricCase{glass_from_air, 45.0f, false},
+                      DielectricCase{glass_from_air, 80.0f, false},
+                      // from inside: 30 deg is below the critical angle (41.8 deg), 60 deg mostly TIR
+                      DielectricCase{air_from_glass, 30.0f, false}, DielectricCase{air_from_glass, 60.0f, true},
+                      DielectricCase{smooth_glass, 45.0f, false}, DielectricCase{smooth_glass, 45.0f, true},
+                      DielectricCase{Interface{1.0f, 1.0f, 1.5f}, 45.0f, false}));
+
+// Radiance crossing an interface should be scaled by (eta_i / eta_t)^2 (pbrt-v4 and Mitsuba 3 do,
+// in radiance transport; issue 14, item I). Today's weights leave it out, so weight ==
+// eval / pdf holds only for the unscaled eval above; enable this when item I is fixed.
+TEST(RoughDielectricChi2Radiance, DISABLED_TransmissionWeightsCarryTheEtaSquaredFactor) {
+  const Chi2Result r = run_dielectric(DielectricCase{glass_from_air, 45.0f, false}, true);
+  EXPECT_EQ(r.weight_mismatches, 0u) << r.report;
+}
+
+}  // namespace
+}  // namespace lancer

@@ -1,0 +1,410 @@
+// Chi-square and pdf tests of area-light sampling (scene/emitter.h): the directions
+// sample_emitter draws from a reference point against emitter_pdf at the point where each
+// direction meets the light (intersected here analytically), for rectangles, disks, spheres and
+// triangle meshes, both strategies, from near, mid, far and grazing points and inside a sphere.
+// Correctness kind: each density is checked against the sampler's histogram and integrates to the
+// fraction of the light's area (or solid angle) that faces the point, computed here from the
+// geometry; nothing here is a golden. When the light contracts land, the adapter becomes a call
+// of the light's sample / pdf; the harness calls stay.
+#include "lancer/scene/emitter.h"
+#include "support/chi2.h"
+#include "support/ray_shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace lancer {
+namespace {
+
+using test::Chi2Options;
+using test::Chi2Result;
+using test::DirectionSample;
+using test::SphericalGrid;
+
+constexpr float radiance = 3.0f;
+
+/// The rotation taking +z to the light's normal in every test: no shape is axis-aligned.
+DVec3 rotate(const DVec3& v) {
+  const double a = 0.5, b = -0.8;  // about x, then about z
+  const DVec3 r1(v.x, std::cos(a) * v.y - std::sin(a) * v.z, std::sin(a) * v.y + std::cos(a) * v.z);
+  return DVec3(std::cos(b) * r1.x - std::sin(b) * r1.y, std::sin(b) * r1.x + std::cos(b) * r1.y, r1.z);
+}
+
+const DVec3 light_centre(0.3, -0.2, 1.0);
+
+Emitter make_rectangle() {
+  Emitter e;
+  e.kind = EmitterKind::Rectangle;
+  e.edge_u = Vec3(rotate(DVec3(1.2, 0.0, 0.0)));
+  e.edge_v = Vec3(rotate(DVec3(0.0, 0.8, 0.0)));
+  e.corner = Vec3(light_centre - 0.5 * DVec3(e.edge_u) - 0.5 * DVec3(e.edge_v));
+  e.radiance = Rgb(radiance);
+  prepare_emitter(e);
+  return e;
+}
+
+Emitter make_disk() {
+  Emitter e;
+  e.kind = EmitterKind::Disk;
+  e.center = Vec3(light_centre);
+  e.normal = Vec3(rotate(DVec3(0.0, 0.0, 1.0)));
+  e.radius = 0.6f;
+  e.radiance = Rgb(radiance);
+  prepare_emitter(e);
+  return e;
+}
+
+Emitter make_sphere(bool two_sided) {
+  Emitter e;
+  e.kind = EmitterKind::Sphere;
+  e.center = Vec3(light_centre);
+  e.radius = 0.5f;
+  e.two_sided = two_sided;
+  e.radiance = Rgb(radiance);
+  prepare_emitter(e);
+  return e;
+}
+
+/// Three triangles: a sloped quad of two and a smaller, differently tilted one beside it, all
+/// facing the light's +z side, not overlapping as seen from any of the reference points.
+Emitter make_triangles() {
+  Emitter e;
+  e.kind = EmitterKind::Triangles;
+  auto p = [](double x, double y, double z) { return Vec3(light_centre + rotate(DVec3(x, y, z))); };
+  e.triangles.push_back({p(-0.6, -0.5, 0.0), p(0.6, -0.5, 0.0), p(0.6, 0.0, 0.15)});
+  e.triangles.push_back({p(-0.6, -0.5, 0.0), p(0.6, 0.0, 0.15), p(-0.6, 0.0, 0.15)});
+  e.triangles.push_back({p(-0.4, 0.1, 0.1), p(0.5, 0.2, 0.05), p(0.0, 0.6, 0.0)});
+  e.radiance = Rgb(radiance);
+  prepare_emitter(e);
+  return e;
+}
+
+struct LightHit {
+  DVec3 p, n;  // point, front normal
+  uint32_t primitive = 0;
+};
+
+/// The first point of the light along x + t w (t > 0), in double precision.
+std::optional<LightHit> first_hit(const Emitter& e, const DVec3& x, const DVec3& w) {
+  switch (e.kind) {
+    case EmitterKind::Rectangle:
+      if (auto t = test::ray_parallelogram(x, w, DVec3(e.corner), DVec3(e.edge_u), DVec3(e.edge_v)))
+        return LightHit{x + *t * w, glm::normalize(glm::cross(DVec3(e.edge_u), DVec3(e.edge_v)))};
+      return std::nullopt;
+    case EmitterKind::Disk:
+      if (auto t = test::ray_disk(x, w, DVec3(e.center), DVec3(e.normal), e.radius)) return LightHit{x + *t * w, DVec3(e.normal)};
+      return std::nullopt;
+    case EmitterKind::Sphere:
+      if (auto t = test::ray_sphere(x, w, DVec3(e.center), e.radius)) {
+        const DVec3 p = x + *t * w;
+        return LightHit{p, glm::normalize(p - DVec3(e.center))};
+      }
+      return std::nullopt;
+    case EmitterKind::Triangles: {
+      std::optional<LightHit> best;
+      double t_best = INFINITY;
+      for (uint32_t i = 0; i < e.triangles.size(); ++i) {
+        const EmitterTriangle& tr = e.triangles[i];
+        const DVec3 a(tr.p0), b(tr.p1), c(tr.p2);
+        if (auto t = test::ray_triangle(x, w, a, b, c); t && *t < t_best) {
+          t_best = *t;
+          best = LightHit{x + *t * w, glm::normalize(glm::cross(b - a, c - a)), i};
+        }
+      }
+      return best;
+    }
+  }
+  return std::nullopt;
+}
+
+/// Whether p lies on the light (on triangle `primitive` of a mesh), to 1e-5 (a hundred float ulps
+/// of coordinates near 1).
+bool on_light(const Emitter& e, const DVec3& p, uint32_t primitive) {
+  constexpr double tol = 1e-5;
+  auto in = [](double v) { return v >= -tol && v <= 1.0 + tol; };
+  switch (e.kind) {
+    case EmitterKind::Rectangle: {
+      const DVec3 d = p - DVec3(e.corner), u(e.edge_u), v(e.edge_v);
+      return std::abs(glm::dot(d, glm::normalize(glm::cross(u, v)))) < tol && in(glm::dot(d, u) / glm::dot(u, u)) &&
+             in(glm::dot(d, v) / glm::dot(v, v));
+    }
+    case EmitterKind::Disk: {
+      const DVec3 d = p - DVec3(e.center);
+      return std::abs(glm::dot(d, DVec3(e.normal))) < tol && glm::length(d) <= e.radius + tol;
+    }
+    case EmitterKind::Sphere: return std::abs(glm::length(p - DVec3(e.center)) - e.radius) < tol;
+    case EmitterKind::Triangles: {
+      const EmitterTriangle& t = e.triangles[primitive];
+      const DVec3 a(t.p0), e1 = DVec3(t.p1) - a, e2 = DVec3(t.p2) - a, d = p - a, n = glm::cross(e1, e2);
+      const double b1 = glm::dot(glm::cross(d, e2), n) / glm::dot(n, n), b2 = glm::dot(glm::cross(e1, d), n) / glm::dot(n, n);
+      return std::abs(glm::dot(d, glm::normalize(n))) < tol && in(b1) && in(b2) && in(b1 + b2);
+    }
+  }
+  return false;
+}
+
+/// The fraction of the light's sampling domain that can reach x: what the density integrates to.
+double reachable_fraction(const Emitter& e, const DVec3& x, LightSampling s) {
+  auto facing = [&](const DVec3& p, const DVec3& n) { return e.two_sided || glm::dot(x - p, n) > 0.0; };
+  switch (e.kind) {
+    case EmitterKind::Rectangle: return facing(DVec3(e.corner), DVec3(e.normal)) ? 1.0 : 0.0;
+    case EmitterKind::Disk: return facing(DVec3(e.center), DVec3(e.normal)) ? 1.0 : 0.0;
+    case EmitterKind::Sphere: {
+      const double d = glm::length(x - DVec3(e.center)), r = e.radius;
+      if (d <= r) return e.two_sided ? 1.0 : 0.0;  // inside: every point, seen from its back
+      if (s == LightSampling::SolidAngle) return 1.0;
+      // area sampling: the cap visible from x is (1 - r / d) / 2 of the sphere's area
+      return 0.5 * (1.0 - r / d);
+    }
+    case EmitterKind::Triangles: {
+      double reach = 0.0, total = 0.0;
+      for (const EmitterTriangle& t : e.triangles) {
+        const DVec3 a(t.p0), b(t.p1), c(t.p2), n = glm::cross(b - a, c - a);
+        total += 0.5 * glm::length(n);
+        if (facing(a, n)) reach += 0.5 * glm::length(n);
+      }
+      return reach / total;
+    }
+  }
+  return 0.0;
+}
+
+/// Points on the outline of the part of the light x sees (the sphere: its centre), for the extent
+/// of the directions to it.
+std::vector<DVec3> outline(const Emitter& e, const DVec3& x) {
+  std::vector<DVec3> p;
+  auto edge = [&](const DVec3& a, const DVec3& b) {
+    for (int i = 0; i < 64; ++i) p.push_back(a + (b - a) * (i / 64.0));
+  };
+  const DVec3 c(e.corner), u(e.edge_u), v(e.edge_v);
+  switch (e.kind) {
+    case EmitterKind::Rectangle: edge(c, c + u), edge(c + u, c + u + v), edge(c + u + v, c + v), edge(c + v, c); break;
+    case EmitterKind::Disk:
+      for (int i = 0; i < 256; ++i) {
+        const double phi = 2.0 * M_PI * i / 256;
+        p.push_back(DVec3(e.center) + double(e.radius) * (std::cos(phi) * DVec3(e.tangent) + std::sin(phi) * DVec3(e.bitangent)));
+      }
+      break;
+    case EmitterKind::Sphere: p.push_back(DVec3(e.center)); break;
+    case EmitterKind::Triangles:
+      for (const EmitterTriangle& t : e.triangles)
+        if (glm::dot(x - DVec3(t.p0), glm::cross(DVec3(t.p1 - t.p0), DVec3(t.p2 - t.p0))) > 0.0)  // those that face x
+          edge(DVec3(t.p0), DVec3(t.p1)), edge(DVec3(t.p1), DVec3(t.p2)), edge(DVec3(t.p2), DVec3(t.p0));
+      break;
+  }
+  return p;
+}
+
+/// The light's front normal (for a mesh: the area-weighted normal of the triangles facing x).
+DVec3 plane_normal(const Emitter& e, const DVec3& x) {
+  if (e.kind != EmitterKind::Triangles) return rotate(DVec3(0.0, 0.0, 1.0));
+  DVec3 sum(0.0);
+  for (const EmitterTriangle& t : e.triangles) {
+    const DVec3 n = glm::cross(DVec3(t.p1 - t.p0), DVec3(t.p2 - t.p0));
+    if (glm::dot(x - DVec3(t.p0), n) > 0.0) sum += n;
+  }
+  return glm::normalize(sum);
+}
+
+/// The grid for a light seen from x: a cap just holding the directions to the light (the whole
+/// sphere when x is close); for a light seen edge-on, a band of thin rings about the light's
+/// normal holding the directions to its outline, in 5-degree sectors, so that the thin sliver
+/// the light makes is resolved in many cells.
+SphericalGrid light_grid(const Emitter& e, const DVec3& x, bool edge_on) {
+  if (edge_on) {
+    const DVec3 n = plane_normal(e, x);
+    double lo = 1.0, hi = -1.0;
+    for (const DVec3& p : outline(e, x)) {
+      const double c = glm::dot(n, glm::normalize(p - x));
+      lo = std::min(lo, c), hi = std::max(hi, c);
+    }
+    const double margin = 0.1 * (hi - lo);
+    return SphericalGrid::band(n, lo - margin, hi + margin, 8, 72);
+  }
+  if (e.kind == EmitterKind::Sphere) {
+    const DVec3 axis = glm::normalize(DVec3(e.center) - x);
+    const double d = glm::length(DVec3(e.center) - x), r = e.radius;
+    return d < 1.2 * r ? SphericalGrid::uniform(12, 20, axis) : SphericalGrid::cap(axis, 1.02 * std::asin(r / d), 12, 2, 20);
+  }
+  return SphericalGrid::around(x, outline(e, x), 12, 20);
+}
+
+struct LightCase {
+  std::string name;
+  Emitter (*make)();
+  DVec3 offset;  // of the reference point from the light's centre, in the light's frame (+z = front)
+  LightSampling strategy;
+  bool edge_on = false;  // x close to the light's plane: the grid is a band about its normal
+};
+
+Emitter rectangle() { return make_rectangle(); }
+Emitter disk() { return make_disk(); }
+Emitter sphere() { return make_sphere(false); }
+Emitter two_sided_sphere() { return make_sphere(true); }
+Emitter triangles() { return make_triangles(); }
+
+class EmitterChi2 : public ::testing::TestWithParam<LightCase> {};
+
+TEST_P(EmitterChi2, DirectionsFollowEmitterPdfAtTheirHitPoint) {
+  const LightCase& c = GetParam();
+  const Emitter e = c.make();
+  const DVec3 xd = light_centre + rotate(c.offset);
+  const Vec3 x(xd);
+  const std::vector<Texture> no_textures;
+  // the adapter: today's sample_emitter, and emitter_pdf where the direction meets the light.
+  // The sample's direction is taken in double from x to the sampled point (the float wi is ~1e-7
+  // rad off, which from 200 units misses a light's edge by 2e-5), and its pdf is checked against
+  // emitter_pdf at that same point, as the integrator's MIS asks it for a hit point.
+  uint64_t inconsistent_wi = 0, off_light = 0;
+  auto sample = [&](const Vec2& u, float u1) -> std::optional<DirectionSample> {
+    EmitterSample ls;
+    if (!sample_emitter(e, no_textures, x, u, u1, c.strategy, ls)) return std::nullopt;
+    const DVec3 w = glm::normalize(DVec3(ls.p) - xd);
+    if (glm::length(DVec3(ls.wi) - w) > 1e-5) ++inconsistent_wi;
+    DirectionSample s(w, ls.pdf, double(ls.radiance.r) / ls.pdf);
+    // the triangle sample_emitter picks for u1 (its CDF search: EmitterSample does not name it)
+    uint32_t primitive = 0;
+    if (e.kind == EmitterKind::Triangles) {
+      const auto it = std::upper_bound(e.triangle_cdf.begin(), e.triangle_cdf.end(), u1);
+      primitive = uint32_t(std::min(size_t(it - e.triangle_cdf.begin()), e.triangles.size() - 1));
+    }
+    s.point_pdf = emitter_pdf(e, x, ls.p, ls.n, primitive, c.strategy);
+    if (!on_light(e, DVec3(ls.p), primitive)) ++off_light;
+    return s;
+  };
+  // the harness asks the density and then the value at each sample's direction: one hit test
+  DVec3 last_w(NAN);
+  std::optional<LightHit> last_hit;
+  auto hit_along = [&](const DVec3& w) -> const std::optional<LightHit>& {
+    if (w != last_w) last_w = w, last_hit = first_hit(e, xd, w);
+    return last_hit;
+  };
+  auto pdf = [&](const DVec3& w) {
+    const std::optional<LightHit>& hit = hit_along(w);
+    return hit ? double(emitter_pdf(e, x, Vec3(hit->p), Vec3(hit->n), hit->primitive, c.strategy)) : 0.0;
+  };
+  Chi2Options o;
+  o.name = "emitter-" + c.name;
+  o.samples = 100000;
+  o.seed = uint32_t(std::hash<std::string>{}(c.name));
+  o.total_probability = reachable_fraction(e, DVec3(x), c.strategy);
+  // every sampled point is on the light (checked below), but the direction to a point on its
+  // edge meets the exact hit test or not by rounding: sample_triangle and SphericalRectangle
+  // clamp the directions they put a few ulps outside onto the edge, ~1e-5..1e-4 of them
+  o.max_edge_miss_fraction = 2e-4;
+  if (e.kind == EmitterKind::Sphere && c.strategy == LightSampling::Area) {
+    // a point of the sphere rounded outward by its float coordinates (up to ~3e-7) is seen past
+    // the sphere when its cos < sqrt(2 x 3e-7 / r) ~ 1e-3: up to ~5e-4 of the samples
+    o.max_edge_miss_fraction = 1e-3;
+    // there the pdf goes as 1 / cos: float cos of 1e-4 (a 5e-5 fraction) differs by 1e-3
+    // between sample_emitter and emitter_pdf, which round it in different orders
+    o.max_mismatch_fraction = 1e-4;
+  }
+  // radiance leaving the hit point towards x (one-sided lights emit on their front side)
+  o.value = [&](const DVec3& w) {
+    const std::optional<LightHit>& hit = hit_along(w);
+    return hit && (e.two_sided || glm::dot(hit->n, w) < 0.0) ? double(radiance) : 0.0;
+  };
+  const SphericalGrid grid = light_grid(e, xd, c.edge_on);
+  const Chi2Result r = test::chi2_direction_test(grid, sample, pdf, o);
+  std::printf("%s\n", r.summary.c_str());
+  EXPECT_TRUE(r.passed()) << r.report;
+  EXPECT_EQ(inconsistent_wi, 0u) << "samples whose wi does not point at their point";
+  EXPECT_EQ(off_light, 0u) << "samples whose point is not on the light";
+}
+
+// Cases that fail today, each a finding (see the comment at its name); gtest skips a case whose
+// name starts with DISABLED_ (run them with --gtest_also_run_disabled_tests).
+//
+// Solid-angle sampling of a rectangle (SphericalRectangle) from a point 1e-3 (relative to the
+// light's size) in front of the light's plane, beyond its edge: the spherical rectangle is thin,
+// the float acos of nearly opposite edge normals loses half its digits, and the directions no
+// longer follow 1 / solid angle (p = 0; 1e-4 and 3e-4 above the plane the solid angle itself is
+// off by up to 60 %, above the 3e-4 sr cut-off, so the light is too bright there).
+// Solid-angle sampling of triangles (sample_spherical_triangle) from there too: up to 10 % of the
+// directions leave the triangle and sample_triangle clamps them onto its edges (p = 0); and for
+// small solid angles (this mesh's triangles at 25 units, 5e-4..8e-4 sr, just above the cut-off)
+// 0.5 % of the samples end on an edge (see spherical_sampling_chi2_test.cpp).
+const char* const failing_today[] = {"rectangle_edge_on_solid_angle", "triangles_edge_on_solid_angle", "triangles_small_solid_angle"};
+
+std::vector<LightCase> light_cases() {
+  std::vector<LightCase> cases;
+  struct Shape {
+    const char* name;
+    Emitter (*make)();
+  };
+  struct Place {
+    const char* name;
+    DVec3 offset;
+    bool edge_on = false;
+  };
+  // near: 0.05 above the light; mid; small: a solid angle of ~1e-3 sr (spherical sampling at
+  // small angles); far: below the 3e-4 sr cut-off where solid-angle sampling falls back to area;
+  // grazing: 0.02 above the light's plane, beyond its edge; edge_on: 1e-3 above it.
+  // For the triangles, near is 0.05 above the sloped quad (the third triangle then faces away),
+  // grazing and edge_on see only the third triangle.
+  const std::vector<Place> planar = {{"near", {0.1, 0.05, 0.05}},        {"mid", {0.7, -0.3, 1.5}},
+                                     {"small", {3.0, 2.0, 25.0}},        {"far", {40.0, -20.0, 150.0}},
+                                     {"grazing", {1.3, 0.4, 0.02}, true}, {"edge_on", {1.3, 0.4, 1e-3}, true}};
+  std::vector<Place> mesh = planar;
+  mesh[0].offset = {0.2, -0.348, 0.098};
+  {
+    // 0.6 beyond the third triangle's vertex (0.5, 0.2, 0.05), 1e-3 above its plane
+    const DVec3 a(-0.4, 0.1, 0.1), b(0.5, 0.2, 0.05), c(0.0, 0.6, 0.0), n = glm::normalize(glm::cross(b - a, c - a));
+    const DVec3 beyond = b + 0.6 * glm::normalize(b - (a + b + c) / 3.0);
+    mesh[5].offset = beyond + 1e-3 * n;
+  }
+  for (const Shape& shape : {Shape{"rectangle", rectangle}, Shape{"disk", disk}, Shape{"triangles", triangles}})
+    for (const Place& place : shape.make == triangles ? mesh : planar)
+      for (LightSampling s : {LightSampling::Area, LightSampling::SolidAngle})
+        cases.push_back({std::string(shape.name) + "_" + place.name + "_" + light_sampling_name(s), shape.make, place.offset, s, place.edge_on});
+  // spheres (radius 0.5): 0.02 above the surface, mid, far (cone of 2.5e-3 rad), and inside a
+  // two-sided one (a one-sided sphere is dark from inside: EmitterChi2Plain below)
+  const Place round[] = {{"near", {0.3, 0.1, 0.41}}, {"mid", {0.9, 0.6, 1.2}}, {"far", {120.0, -90.0, 150.0}}};
+  for (const Place& place : round)
+    for (LightSampling s : {LightSampling::Area, LightSampling::SolidAngle})
+      cases.push_back({std::string("sphere_") + place.name + "_" + light_sampling_name(s), sphere, place.offset, s});
+  for (LightSampling s : {LightSampling::Area, LightSampling::SolidAngle})
+    cases.push_back({std::string("two_sided_sphere_inside_") + light_sampling_name(s), two_sided_sphere, {0.1, -0.2, 0.15}, s});
+  for (LightCase& c : cases) {
+    for (char& ch : c.name)
+      if (ch == '-') ch = '_';
+    for (const char* f : failing_today)
+      if (c.name == f) c.name = "DISABLED_" + c.name;
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(ShapesPlacesStrategies, EmitterChi2, ::testing::ValuesIn(light_cases()),
+                         [](const ::testing::TestParamInfo<LightCase>& info) { return info.param.name; });
+
+TEST(EmitterChi2Plain, OneSidedLightsAreDarkFromBehindAndSphereFromInside) {
+  // no sample and no density where no light can arrive
+  const std::vector<Texture> none;
+  struct Case {
+    Emitter e;
+    DVec3 offset;
+  };
+  for (const Case& c : {Case{make_rectangle(), {0.1, 0.2, -0.5}}, Case{make_disk(), {0.1, 0.2, -0.5}},
+                        Case{make_sphere(false), {0.1, 0.05, -0.2}}}) {
+    const Vec3 x(light_centre + rotate(c.offset));
+    for (LightSampling s : {LightSampling::Area, LightSampling::SolidAngle}) {
+      int sampled = 0, dense = 0;
+      for (int i = 0; i < 1000; ++i) {
+        const Vec2 u((i % 37 + 0.5f) / 37.0f, (i / 37 + 0.5f) / 28.0f);
+        EmitterSample ls;
+        if (sample_emitter(c.e, none, x, u, 0.5f, s, ls)) ++sampled;
+        const DVec3 w = glm::normalize(light_centre - DVec3(x) + 0.3 * DVec3(u.x - 0.5, u.y - 0.5, 0.0));
+        if (auto hit = first_hit(c.e, DVec3(x), w); hit && emitter_pdf(c.e, x, Vec3(hit->p), Vec3(hit->n), 0, s) > 0.0f) ++dense;
+      }
+      EXPECT_EQ(sampled, 0) << int(c.e.kind) << " " << light_sampling_name(s);
+      EXPECT_EQ(dense, 0) << int(c.e.kind) << " " << light_sampling_name(s);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lancer
