@@ -289,7 +289,7 @@ TEST_P(EmitterChi2, DirectionsFollowEmitterPdfAtTheirHitPoint) {
   Chi2Options o;
   o.name = "emitter-" + c.name;
   o.samples = 100000;
-  o.seed = uint32_t(std::hash<std::string>{}(c.name));
+  o.seed = test::chi2_seed(c.name);
   o.total_probability = reachable_fraction(e, DVec3(x), c.strategy);
   // every sampled point is on the light (checked below), but the direction to a point on its
   // edge meets the exact hit test or not by rounding: sample_triangle and SphericalRectangle
@@ -352,10 +352,10 @@ std::vector<LightCase> light_cases() {
   std::vector<Place> mesh = planar;
   mesh[0].offset = {0.2, -0.348, 0.098};
   {
-    // 0.6 beyond the third triangle's vertex (0.5, 0.2, 0.05), 1e-3 above its plane
+    // 0.2 beyond the middle of the third triangle's edge (b, c), 1e-3 above its plane (4.6e-3 sr)
     const DVec3 a(-0.4, 0.1, 0.1), b(0.5, 0.2, 0.05), c(0.0, 0.6, 0.0), n = glm::normalize(glm::cross(b - a, c - a));
-    const DVec3 beyond = b + 0.6 * glm::normalize(b - (a + b + c) / 3.0);
-    mesh[5].offset = beyond + 1e-3 * n;
+    const DVec3 m = 0.5 * (b + c), out = m - (a + b + c) / 3.0;
+    mesh[5].offset = m + 0.2 * glm::normalize(out - glm::dot(out, n) * n) + 1e-3 * n;
   }
   for (const Shape& shape : {Shape{"rectangle", rectangle}, Shape{"disk", disk}, Shape{"triangles", triangles}})
     for (const Place& place : shape.make == triangles ? mesh : planar)

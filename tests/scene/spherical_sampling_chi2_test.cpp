@@ -45,7 +45,7 @@ Chi2Options solid_angle_options(const std::string& name, const std::vector<DVec3
   Chi2Options opt;
   opt.name = name;
   opt.samples = 100000;
-  opt.seed = uint32_t(std::hash<std::string>{}(name));
+  opt.seed = test::chi2_seed(name);
   opt.total_probability = 1.0;
   opt.integral_tolerance = 1e-3;
   opt.max_edge_miss_fraction = 3.0 * outline_angle(poly, o) * 1.2e-7 / solid_angle;
@@ -122,7 +122,7 @@ const DVec3 ta(0.2, -0.4, 1.0), tb(1.1, 0.1, 1.2), tc(-0.3, 0.7, 0.9);
 //   Arvo's q and sqrt(1 - q^2) lose digits when the triangle is small; at 1e6 samples the
 //   histogram rejects too (p = 2e-55, the excess in the cells at its vertices). At 1.1e-3 sr the
 //   worst is 2.5e-6 rad (p ~ 0.01-0.1 at 1e6); at 2.5e-3 sr 1.1e-6 (distance_16); at 1e-2 sr
-//   rounding level (5e-8).
+//   rounding level (5e-8, distance_8).
 // - a point 1e-3 in front of the triangle's plane, beyond an edge (a thin spherical triangle):
 //   through sample_emitter up to 10 % of the samples end clamped on an edge, p = 0.
 std::vector<TriangleCase> triangle_cases() {
@@ -134,9 +134,9 @@ std::vector<TriangleCase> triangle_cases() {
       {"near", ta, tb, tc, centroid - 0.03 * n + DVec3(0.05, 0.0, 0.0)},
       // 1e-2 sr: precise to rounding; 2.5e-3 sr: 1.1e-6 rad outside already
       {"distance_8", ta, tb, tc, centroid - 8.0 * n},
-      {"DISABLED_distance_16", ta, tb, tc, centroid - 16.0 * n},
-      // ~1e-3 sr, and ~4.4e-4 sr (1e6 samples, where the histogram sees it too)
-      {"DISABLED_small", ta, tb, tc, centroid - 24.0 * n},
+      {"DISABLED_distance_16", ta, tb, tc, centroid - 16.0 * n, false, 1000000},
+      // ~1e-3 sr, and ~4.4e-4 sr (1e6 samples: every seed shows it, and the histogram too)
+      {"DISABLED_small", ta, tb, tc, centroid - 24.0 * n, false, 1000000},
       {"DISABLED_cutoff", ta, tb, tc, centroid - 38.0 * n, false, 1000000},
       // 0.02 beyond the triangle's plane and 0.6 past its edge: a thin sliver; then 1e-3
       {"grazing", ta, tb, tc, beyond - 0.02 * n, true},

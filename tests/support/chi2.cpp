@@ -95,6 +95,14 @@ std::string vec(const DVec3& w) { return format("(%.6f, %.6f, %.6f)", w.x, w.y, 
 
 }  // namespace
 
+uint32_t chi2_seed(std::string_view name) {
+  for (std::string_view prefix : {std::string_view("DISABLED_")})
+    if (name.find(prefix) != std::string_view::npos) name.remove_prefix(name.find(prefix) + prefix.size());
+  uint64_t h = 1469598103934665603ULL;
+  for (char c : name) h = (h ^ uint64_t(uint8_t(c))) * 1099511628211ULL;
+  return uint32_t(h ^ (h >> 32));
+}
+
 Chi2Result chi2_direction_test(const SphericalGrid& grid, const DirectionSampler& sample, const DirectionFunction& density,
                                const Chi2Options& options) {
   Chi2Result r;
@@ -103,12 +111,16 @@ Chi2Result chi2_direction_test(const SphericalGrid& grid, const DirectionSampler
   const uint64_t samples = scale ? uint64_t(double(options.samples) * std::max(std::atof(scale), 1e-3)) : options.samples;
   const double n = double(samples);
   r.samples = samples;
+  // LANCER_CHI2_SEED=s mixes s into every seed: the same tests on other samples (to check that a
+  // pass is not luck of the seed; not the suite's setting)
+  const char* reseed = std::getenv("LANCER_CHI2_SEED");
+  const uint32_t seed = reseed ? options.seed ^ (0x9e3779b9u * uint32_t(std::strtoul(reseed, nullptr, 10))) : options.seed;
   r.observed.assign(size_t(grid.cells()) + 1, 0.0);
   double worst_pdf = 0.0, worst_weight = 0.0;
 
   // histogram, and the per-sample checks
   for (uint64_t i = 0; i < samples; ++i) {
-    const std::array<float, 4> u = uniforms4(i, options.seed);
+    const std::array<float, 4> u = uniforms4(i, seed);
     const std::optional<DirectionSample> s = sample(Vec2(u[0], u[1]), u[2]);
     if (!s) {
       r.observed.back() += 1.0;

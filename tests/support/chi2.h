@@ -11,6 +11,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace lancer::test {
@@ -89,11 +90,16 @@ struct Chi2Result {
   bool passed() const { return failures.empty(); }
 };
 
+/// A seed from a test's name, the same whether or not the name carries gtest's DISABLED_ prefix
+/// (so that enabling a test does not change its samples); FNV-1a, the same on every platform.
+uint32_t chi2_seed(std::string_view name);
+
 /// Draws options.samples samples with the counter-based uniforms of options.seed, bins them on
 /// `grid`, integrates `density` over its cells and runs every check. On failure the observed and
 /// expected tables go to $LANCER_CHI2_DIR (default: the system temp folder)/<name>.csv and a map
 /// of standardised residuals is in the report; LANCER_CHI2_DUMP=1 writes the tables always, and
-/// LANCER_CHI2_SCALE=k draws k times options.samples (for a closer look; not the suite's setting).
+/// LANCER_CHI2_SCALE=k draws k times options.samples and LANCER_CHI2_SEED=s mixes s into the
+/// seed (for a closer look, or to check that a pass is not the seed's luck; not the suite's setting).
 Chi2Result chi2_direction_test(const SphericalGrid& grid, const DirectionSampler& sample, const DirectionFunction& density,
                                const Chi2Options& options);
 
