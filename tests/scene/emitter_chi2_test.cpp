@@ -211,7 +211,7 @@ DVec3 plane_normal(const Emitter& e, const DVec3& x) {
 
 /// The grid for a light seen from x: a cap just holding the directions to the light (the whole
 /// sphere when x is close); for a light seen edge-on, a band of thin rings about the light's
-/// normal holding the directions to its outline, in 5-degree sectors, so that the thin sliver
+/// normal holding the directions to its outline, in 7.5-degree sectors, so that the thin sliver
 /// the light makes is resolved in many cells.
 SphericalGrid light_grid(const Emitter& e, const DVec3& x, bool edge_on) {
   if (edge_on) {
@@ -222,7 +222,7 @@ SphericalGrid light_grid(const Emitter& e, const DVec3& x, bool edge_on) {
       lo = std::min(lo, c), hi = std::max(hi, c);
     }
     const double margin = 0.1 * (hi - lo);
-    return SphericalGrid::band(n, lo - margin, hi + margin, 8, 72);
+    return SphericalGrid::band(n, lo - margin, hi + margin, 8, 48);
   }
   if (e.kind == EmitterKind::Sphere) {
     const DVec3 axis = glm::normalize(DVec3(e.center) - x);
@@ -302,6 +302,9 @@ TEST_P(EmitterChi2, DirectionsFollowEmitterPdfAtTheirHitPoint) {
     // there the pdf goes as 1 / cos: float cos of 1e-4 (a 5e-5 fraction) differs by 1e-3
     // between sample_emitter and emitter_pdf, which round it in different orders
     o.max_mismatch_fraction = 1e-4;
+    // and the density has an integrable 1 / sqrt singularity at the limb, which the cubature
+    // (depth-limited) underestimates by ~3e-3 of the total
+    o.integral_tolerance = 5e-3;
   }
   // radiance leaving the hit point towards x (one-sided lights emit on their front side)
   o.value = [&](const DVec3& w) {

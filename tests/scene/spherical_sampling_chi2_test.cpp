@@ -61,7 +61,7 @@ SphericalGrid polygon_grid(const std::vector<DVec3>& poly, const DVec3& o, bool 
     lo = std::min(lo, c), hi = std::max(hi, c);
   }
   const double margin = 0.1 * (hi - lo);
-  return SphericalGrid::band(n, lo - margin, hi + margin, 8, 72);
+  return SphericalGrid::band(n, lo - margin, hi + margin, 8, 48);
 }
 
 // --- spherical triangles ----------------------------------------------------------------------

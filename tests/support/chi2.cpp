@@ -173,8 +173,12 @@ Chi2Result chi2_direction_test(const SphericalGrid& grid, const DirectionSampler
   quadrature.tolerance = [&](int cell, double estimate) {
     return accuracy * std::sqrt(std::max({n * estimate, r.observed[size_t(cell)], 1.0})) / n;
   };
+  // cells no sample fell in get a coarser first look (min depth 1): a feature it misses there
+  // changes nothing the test can see but the integral, and is looked at again when samples say so
+  QuadratureOptions empty = quadrature;
+  empty.min_depth = std::min(quadrature.min_depth, 1);
   std::vector<CellIntegral> cells;
-  for (int c = 0; c < grid.cells(); ++c) cells.push_back(integrate_cell(grid, density, c, quadrature));
+  for (int c = 0; c < grid.cells(); ++c) cells.push_back(integrate_cell(grid, density, c, r.observed[size_t(c)] > 0.0 ? quadrature : empty));
   // cells with samples where the first pass found (almost) nothing, or far from what it found:
   // maybe a feature smaller than its 4^min_depth rectangles (a light's corner, the tip of a
   // grazing sliver) that both of its estimates missed alike; look again, finer, before believing

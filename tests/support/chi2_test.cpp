@@ -98,13 +98,14 @@ TEST(Chi2Harness, CosineSamplesAgainstAUniformHemisphereDensityFail) {
 
 TEST(Chi2Harness, DensityOnePercentLowOverAHalfFails) {
   // one half of the hemisphere 1 % low, the other 1 % high: still normalised, so only the
-  // histogram can tell. The non-centrality is N x 1e-4, so this needs N = 1e6 and a coarse
-  // grid (8 x 8): a 200-cell grid at 2e5 samples does not see a 1 % error
+  // histogram can tell. The non-centrality is N x 1e-4 (100 at 1e6 samples) whatever the grid,
+  // against a chi-square spread of sqrt(2 dof): so a coarse grid (4 x 4, 8 cells with mass);
+  // a 200-cell grid at 2e5 samples does not see a 1 % error
   Chi2Options o;
   o.samples = 1000000;
   o.pdf_tolerance = 0.05;
   o.total_probability = 1.0;
-  const Chi2Result r = run("cosine-1pct-skewed", SphericalGrid::uniform(8, 8), cosine_sampler(),
+  const Chi2Result r = run("cosine-1pct-skewed", SphericalGrid::uniform(4, 4), cosine_sampler(),
                            [](const DVec3& w) { return cosine_density(w) * (w.y >= 0.0 ? 0.99 : 1.01); }, o);
   EXPECT_FALSE(r.passed());
   EXPECT_LT(r.p_value, 1e-8) << r.report;

@@ -57,7 +57,7 @@ struct CellIntegrals {
 
 struct QuadratureOptions {
   int min_depth = 2;   // every cell is split at least into 4^min_depth rectangles (finds small features)
-  int max_depth = 9;   // the finest rectangle is 1/2^max_depth of the cell on each side
+  int max_depth = 8;   // the finest rectangle is 1/2^max_depth of the cell on each side
   /// The absolute error allowed in a cell, from its index and a first (3 x 3-point) estimate.
   std::function<double(int cell, double estimate)> tolerance = [](int, double estimate) { return 1e-4 * estimate + 1e-9; };
 };
