@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <cstdio>
 
 namespace lancer {
@@ -63,6 +64,17 @@ struct ReflectionCase {
   float alpha, theta_degrees;
 };
 
+std::string token(float v) {
+  std::string s = std::to_string(v);
+  s.erase(s.find_last_not_of('0') + 1);
+  if (s.back() == '.') s.pop_back();
+  for (char& c : s)
+    if (c == '.') c = 'p';
+  return s;
+}
+std::string case_name(const ReflectionCase& c) { return "alpha_" + token(c.alpha) + "_incidence_" + token(c.theta_degrees); }
+void PrintTo(const ReflectionCase& c, std::ostream* os) { *os << case_name(c); }  // the CTest name
+
 class GgxReflectionChi2 : public ::testing::TestWithParam<ReflectionCase> {};
 
 TEST_P(GgxReflectionChi2, DirectionsFollowReflectionPdfAndWeightsAreFcosOverPdf) {
@@ -102,7 +114,8 @@ TEST_P(GgxReflectionChi2, DirectionsFollowReflectionPdfAndWeightsAreFcosOverPdf)
 INSTANTIATE_TEST_SUITE_P(AlphaAndIncidence, GgxReflectionChi2,
                          ::testing::Values(ReflectionCase{0.05f, 0.0f}, ReflectionCase{0.05f, 45.0f}, ReflectionCase{0.05f, 80.0f},
                                            ReflectionCase{0.3f, 0.0f}, ReflectionCase{0.3f, 45.0f}, ReflectionCase{0.3f, 80.0f},
-                                           ReflectionCase{1.0f, 0.0f}, ReflectionCase{1.0f, 45.0f}, ReflectionCase{1.0f, 80.0f}));
+                                           ReflectionCase{1.0f, 0.0f}, ReflectionCase{1.0f, 45.0f}, ReflectionCase{1.0f, 80.0f}),
+                         [](const ::testing::TestParamInfo<ReflectionCase>& info) { return case_name(info.param); });
 
 // --- rough dielectric: scatter_rough_interface's lobe for a plain dielectric -------------------
 // (specular 1, transmission 1, no metal part, not thin: the choice probability is then F)
@@ -178,6 +191,12 @@ struct DielectricCase {
   bool centre_on_reflection;  // the grid's cap about the mirror direction (else the refracted one)
 };
 
+std::string case_name(const DielectricCase& c) {
+  return "alpha_" + token(c.m.alpha) + "_eta_" + token(c.m.eta_i) + "_to_" + token(c.m.eta_t) + "_incidence_" + token(c.theta_degrees) +
+         (c.centre_on_reflection ? "_reflection_grid" : "_refraction_grid");
+}
+void PrintTo(const DielectricCase& c, std::ostream* os) { *os << case_name(c); }
+
 class RoughDielectricChi2 : public ::testing::TestWithParam<DielectricCase> {};
 
 Chi2Result run_dielectric(const DielectricCase& c, bool radiance_scaling) {
@@ -214,7 +233,8 @@ INSTANTIATE_TEST_SUITE_P(
                       // from inside: 30 deg is below the critical angle (41.8 deg), 60 deg mostly TIR
                       DielectricCase{air_from_glass, 30.0f, false}, DielectricCase{air_from_glass, 60.0f, true},
                       DielectricCase{smooth_glass, 45.0f, false}, DielectricCase{smooth_glass, 45.0f, true},
-                      DielectricCase{Interface{1.0f, 1.0f, 1.5f}, 45.0f, false}));
+                      DielectricCase{Interface{1.0f, 1.0f, 1.5f}, 45.0f, false}),
+    [](const ::testing::TestParamInfo<DielectricCase>& info) { return case_name(info.param); });
 
 // Radiance crossing an interface should be scaled by (eta_i / eta_t)^2 (pbrt-v4 and Mitsuba 3 do,
 // in radiance transport; issue 14, item I). Today's weights leave it out, so weight ==

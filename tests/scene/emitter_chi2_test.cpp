@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 #include <cstdio>
 
 namespace lancer {
@@ -98,6 +99,8 @@ Emitter sphere() { return make_sphere(false); }
 Emitter two_sided_sphere() { return make_sphere(true); }
 Emitter triangles() { return make_triangles(); }
 
+void PrintTo(const LightCase& c, std::ostream* os) { *os << c.name; }  // test names without bytes
+
 class EmitterChi2 : public ::testing::TestWithParam<LightCase> {};
 
 TEST_P(EmitterChi2, DirectionsFollowEmitterPdfAtTheirHitPoint) {
@@ -171,8 +174,8 @@ TEST_P(EmitterChi2, DirectionsFollowEmitterPdfAtTheirHitPoint) {
   EXPECT_EQ(off_light, 0u) << "samples whose point is not on the light";
 }
 
-// Cases that fail today, each a finding (see the comment at its name); gtest skips a case whose
-// name starts with DISABLED_ (run them with --gtest_also_run_disabled_tests).
+// Cases that fail today, each a finding, instantiated as DISABLED_FailingToday/EmitterChi2.*
+// (gtest and CTest skip them; run them with --gtest_also_run_disabled_tests):
 //
 // Solid-angle sampling of a rectangle (SphericalRectangle) from a point 1e-3 (relative to the
 // light's size) in front of the light's plane, beyond its edge: the spherical rectangle is thin,
@@ -183,9 +186,9 @@ TEST_P(EmitterChi2, DirectionsFollowEmitterPdfAtTheirHitPoint) {
 // directions leave the triangle and sample_triangle clamps them onto its edges (p = 0); and for
 // small solid angles (this mesh's triangles at 25 units, 5e-4..8e-4 sr, just above the cut-off)
 // 0.5 % of the samples end on an edge (see spherical_sampling_chi2_test.cpp).
-const char* const failing_today[] = {"rectangle_edge_on_solid_angle", "triangles_edge_on_solid_angle", "triangles_small_solid_angle"};
+const std::string failing_today[] = {"rectangle_edge_on_solid_angle", "triangles_edge_on_solid_angle", "triangles_small_solid_angle"};
 
-std::vector<LightCase> light_cases() {
+std::vector<LightCase> light_cases(bool failing) {
   std::vector<LightCase> cases;
   struct Shape {
     const char* name;
@@ -224,17 +227,20 @@ std::vector<LightCase> light_cases() {
       cases.push_back({std::string("sphere_") + place.name + "_" + light_sampling_name(s), sphere, place.offset, s});
   for (LightSampling s : {LightSampling::Area, LightSampling::SolidAngle})
     cases.push_back({std::string("two_sided_sphere_inside_") + light_sampling_name(s), two_sided_sphere, {0.1, -0.2, 0.15}, s});
+  std::vector<LightCase> chosen;
   for (LightCase& c : cases) {
     for (char& ch : c.name)
       if (ch == '-') ch = '_';
-    for (const char* f : failing_today)
-      if (c.name == f) c.name = "DISABLED_" + c.name;
+    const bool fails = std::find(std::begin(failing_today), std::end(failing_today), c.name) != std::end(failing_today);
+    if (fails == failing) chosen.push_back(c);
   }
-  return cases;
+  return chosen;
 }
 
-INSTANTIATE_TEST_SUITE_P(ShapesPlacesStrategies, EmitterChi2, ::testing::ValuesIn(light_cases()),
-                         [](const ::testing::TestParamInfo<LightCase>& info) { return info.param.name; });
+std::string case_name(const ::testing::TestParamInfo<LightCase>& info) { return info.param.name; }
+
+INSTANTIATE_TEST_SUITE_P(ShapesPlacesStrategies, EmitterChi2, ::testing::ValuesIn(light_cases(false)), case_name);
+INSTANTIATE_TEST_SUITE_P(DISABLED_FailingToday, EmitterChi2, ::testing::ValuesIn(light_cases(true)), case_name);
 
 TEST(EmitterChi2Plain, OneSidedLightsAreDarkFromBehindAndSphereFromInside) {
   // no sample and no density where no light can arrive

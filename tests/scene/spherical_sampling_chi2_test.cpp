@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 #include <cstdio>
 
 namespace lancer {
@@ -71,7 +72,18 @@ struct TriangleCase {
   DVec3 a, b, c, o;
   bool edge_on = false;      // o close to the triangle's plane: a band grid about its normal
   uint64_t samples = 100000;
+  bool failing_today = false;  // a finding: instantiated as DISABLED_FailingToday/...
 };
+
+/// The cases that pass today, or those that fail (gtest and CTest skip the suites whose name
+/// starts with DISABLED_; run them with --gtest_also_run_disabled_tests).
+template <typename Case>
+std::vector<Case> select(const std::vector<Case>& all, bool failing) {
+  std::vector<Case> out;
+  for (const Case& c : all)
+    if (c.failing_today == failing) out.push_back(c);
+  return out;
+}
 
 /// How far (radians) unit w lies outside the spherical triangle of the directions from o to
 /// (a, b, c): the largest angle beyond one of its three great circles (<= 0 inside).
@@ -86,6 +98,8 @@ double outside_angle(const DVec3& w, const DVec3& o, const DVec3& pa, const DVec
 
 /// A float unit vector is within ~1e-7 rad of the exact one; a few roundings on the way allowed.
 constexpr double rounding_angle = 5e-7;
+
+void PrintTo(const TriangleCase& c, std::ostream* os) { *os << c.name; }  // test names without bytes
 
 class SphericalTriangleChi2 : public ::testing::TestWithParam<TriangleCase> {};
 
@@ -115,7 +129,7 @@ TEST_P(SphericalTriangleChi2, DirectionsAreUniformInTheTrianglesSolidAngle) {
 
 const DVec3 ta(0.2, -0.4, 1.0), tb(1.1, 0.1, 1.2), tc(-0.3, 0.7, 0.9);
 
-// Failing today (findings; gtest skips names starting with DISABLED_):
+// Failing today (findings):
 // - small solid angles: at 4.4e-4 sr (just above the 3e-4 sr below which emitters switch to area
 //   sampling) 0.4 % of the directions fall outside the triangle, by up to 3.3e-6 rad (1.6e-4 of
 //   its angular size; 40 float ulps), nearly all with u1 < 0.1 or > 0.9, i.e. along edge (a, b):
@@ -134,27 +148,31 @@ std::vector<TriangleCase> triangle_cases() {
       {"near", ta, tb, tc, centroid - 0.03 * n + DVec3(0.05, 0.0, 0.0)},
       // 1e-2 sr: precise to rounding; 2.5e-3 sr: 1.1e-6 rad outside already
       {"distance_8", ta, tb, tc, centroid - 8.0 * n},
-      {"DISABLED_distance_16", ta, tb, tc, centroid - 16.0 * n, false, 1000000},
+      {"distance_16", ta, tb, tc, centroid - 16.0 * n, false, 1000000, true},
       // ~1e-3 sr, and ~4.4e-4 sr (1e6 samples: every seed shows it, and the histogram too)
-      {"DISABLED_small", ta, tb, tc, centroid - 24.0 * n, false, 1000000},
-      {"DISABLED_cutoff", ta, tb, tc, centroid - 38.0 * n, false, 1000000},
+      {"small", ta, tb, tc, centroid - 24.0 * n, false, 1000000, true},
+      {"cutoff", ta, tb, tc, centroid - 38.0 * n, false, 1000000, true},
       // 0.02 beyond the triangle's plane and 0.6 past its edge: a thin sliver; then 1e-3
       {"grazing", ta, tb, tc, beyond - 0.02 * n, true},
-      {"DISABLED_edge_on", ta, tb, tc, beyond - 1e-3 * n, true},
+      {"edge_on", ta, tb, tc, beyond - 1e-3 * n, true, 100000, true},
       // an obtuse, needle-like triangle
       {"needle", DVec3(-1.0, 0.0, 1.0), DVec3(1.0, 0.05, 1.0), DVec3(0.9, 0.12, 1.1), DVec3(0.0)},
   };
 }
 
-INSTANTIATE_TEST_SUITE_P(Shapes, SphericalTriangleChi2, ::testing::ValuesIn(triangle_cases()),
-                         [](const ::testing::TestParamInfo<TriangleCase>& info) { return info.param.name; });
+std::string triangle_name(const ::testing::TestParamInfo<TriangleCase>& info) { return info.param.name; }
+INSTANTIATE_TEST_SUITE_P(Shapes, SphericalTriangleChi2, ::testing::ValuesIn(select(triangle_cases(), false)), triangle_name);
+INSTANTIATE_TEST_SUITE_P(DISABLED_FailingToday, SphericalTriangleChi2, ::testing::ValuesIn(select(triangle_cases(), true)), triangle_name);
 
 // --- spherical rectangles ---------------------------------------------------------------------
 
 struct RectangleCase {
   std::string name;
   DVec3 o;  // in the rectangle's frame: corner (0,0,0), edges 1.2 x and 0.8 y, normal +z
+  bool failing_today = false;
 };
+
+void PrintTo(const RectangleCase& c, std::ostream* os) { *os << c.name; }
 
 class SphericalRectangleChi2 : public ::testing::TestWithParam<RectangleCase> {};
 
@@ -186,7 +204,7 @@ TEST_P(SphericalRectangleChi2, DirectionsAreUniformInTheRectanglesSolidAngle) {
   EXPECT_LE(double(clamped), 1e-5 * double(r.samples)) << "samples clamped onto an edge";
 }
 
-// Failing today (findings; gtest skips names starting with DISABLED_):
+// Failing today (findings):
 // - edge_on: from a point 1e-3 (or 3e-4, 1e-4) in front of the rectangle's plane, 0.3 beyond an
 //   edge, the float acos of nearly opposite edge normals loses half its digits: the solid angle
 //   is off by 0.3 % (1e-3), 10 % (3e-4 beyond a y edge) and 60 % (1e-4 beyond x1), and the
@@ -197,12 +215,13 @@ TEST_P(SphericalRectangleChi2, DirectionsAreUniformInTheRectanglesSolidAngle) {
 // - grazing (0.02 in front of the plane, 0.7 beyond an edge; 1.3e-2 sr): 8e-5 of the samples up
 //   to 1.4e-3 of the edge length (1e-3 rad) beyond the x edges, clamped.
 // The histograms pass at 1e5 samples in all three; the clamped points are the failure.
-INSTANTIATE_TEST_SUITE_P(Places, SphericalRectangleChi2,
-                         ::testing::Values(RectangleCase{"mid", {0.5, 0.3, 1.0}}, RectangleCase{"near", {0.7, 0.2, 0.03}},
-                                           RectangleCase{"off_corner", {-0.8, -0.6, 0.5}}, RectangleCase{"distance_5", {0.6, 0.4, 5.0}},
-                                           RectangleCase{"DISABLED_small", {0.6, 0.4, 30.0}}, RectangleCase{"DISABLED_cutoff", {0.6, 0.4, 50.0}},
-                                           RectangleCase{"DISABLED_grazing", {1.9, 0.5, 0.02}}, RectangleCase{"DISABLED_edge_on", {1.5, 0.4, 1e-3}}),
-                         [](const ::testing::TestParamInfo<RectangleCase>& info) { return info.param.name; });
+const std::vector<RectangleCase> rectangle_cases = {
+    {"mid", {0.5, 0.3, 1.0}},        {"near", {0.7, 0.2, 0.03}},         {"off_corner", {-0.8, -0.6, 0.5}},
+    {"distance_5", {0.6, 0.4, 5.0}}, {"small", {0.6, 0.4, 30.0}, true}, {"cutoff", {0.6, 0.4, 50.0}, true},
+    {"grazing", {1.9, 0.5, 0.02}, true}, {"edge_on", {1.5, 0.4, 1e-3}, true}};
+std::string rectangle_name(const ::testing::TestParamInfo<RectangleCase>& info) { return info.param.name; }
+INSTANTIATE_TEST_SUITE_P(Places, SphericalRectangleChi2, ::testing::ValuesIn(select(rectangle_cases, false)), rectangle_name);
+INSTANTIATE_TEST_SUITE_P(DISABLED_FailingToday, SphericalRectangleChi2, ::testing::ValuesIn(select(rectangle_cases, true)), rectangle_name);
 
 // --- the sphere's cone ------------------------------------------------------------------------
 
