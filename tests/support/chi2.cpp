@@ -214,8 +214,18 @@ Chi2Result chi2_direction_test(const SphericalGrid& grid, const DirectionSampler
   }
   r.expected.back() = std::max(0.0, n * (1.0 - options.total_probability.value_or(r.integral)));
 
-  // Pearson's test over the cells and the failures
-  const PearsonResult pearson = pearson_test(r.observed, r.expected, options.min_expected);
+  // Pearson's test over the cells, and over the sampler's failures when their rate is known; when
+  // it comes from the quadrature, a rare failure (1e-4) would be swamped by the integral's error,
+  // so the failures are then checked apart, against that error too
+  std::vector<double> observed = r.observed, expected = r.expected;
+  if (!options.total_probability) {
+    observed.pop_back(), expected.pop_back();
+    const double margin = 4.0 * std::sqrt(std::max(r.expected.back(), 1.0)) + n * r.integral_error;
+    if (std::abs(r.observed.back() - r.expected.back()) > margin)
+      r.failures.push_back(format("the sampler failed %.0f times; the density's missing mass predicts %.1f (+- %.1f)", r.observed.back(),
+                                  r.expected.back(), margin));
+  }
+  const PearsonResult pearson = pearson_test(observed, expected, options.min_expected);
   r.statistic = pearson.statistic;
   r.dof = pearson.dof;
   r.pooled_in = pearson.pooled_in;

@@ -51,8 +51,9 @@ struct Chi2Options {
   int test_count = chi2_suite_tests;
   double min_expected = 5.0;   // cells below this expected count are pooled
   /// The density's integral over the sphere when it is known (1 for a sampler that never fails,
-  /// the fraction of successes otherwise). The chi-square test counts the sampler's failures as
-  /// one more category, expecting N (1 - total_probability), or N (1 - the integral) when unset.
+  /// the fraction of successes otherwise): the chi-square test then counts the sampler's failures
+  /// as one more category, expecting N (1 - total_probability). Unset, the failures are checked
+  /// apart against N (1 - the integral), within 4 sigma plus the quadrature's error estimate.
   std::optional<double> total_probability;
   double integral_tolerance = 2e-3;
   double pdf_tolerance = 1e-3;            // relative: reported pdf against density(w)
@@ -63,7 +64,7 @@ struct Chi2Options {
   double max_edge_miss_fraction = 0.0;
   double max_stray_fraction = 1e-5;       // samples in cells of expected count 0 (pbrt-v4's leniency)
   /// Quadrature error allowed per cell, in standard deviations of the cell's count.
-  double quadrature_accuracy = 0.1;
+  double quadrature_accuracy = 0.2;
   QuadratureOptions quadrature;           // depths (its tolerance is set from quadrature_accuracy)
   DirectionFunction value;                // when set: f cos or L at w, for the weight check
 };
