@@ -177,15 +177,17 @@ TEST_P(EmitterChi2, DirectionsFollowEmitterPdfAtTheirHitPoint) {
 // Cases that fail today, each a finding, instantiated as DISABLED_FailingToday/EmitterChi2.*
 // (gtest and CTest skip them; run them with --gtest_also_run_disabled_tests):
 //
-// Solid-angle sampling of a rectangle (SphericalRectangle) from a point 1e-3 (relative to the
-// light's size) in front of the light's plane, beyond its edge: the spherical rectangle is thin,
-// the float acos of nearly opposite edge normals loses half its digits, and the directions no
-// longer follow 1 / solid angle (p = 0; 1e-4 and 3e-4 above the plane the solid angle itself is
-// off by up to 60 %, above the 3e-4 sr cut-off, so the light is too bright there).
-// Solid-angle sampling of triangles (sample_spherical_triangle) from there too: up to 10 % of the
-// directions leave the triangle and sample_triangle clamps them onto its edges (p = 0); and for
-// small solid angles (this mesh's triangles at 25 units, 5e-4..8e-4 sr, just above the cut-off)
-// 0.5 % of the samples end on an edge (see spherical_sampling_chi2_test.cpp).
+// rectangle_edge_on_solid_angle: solid-angle sampling of a rectangle (SphericalRectangle) from a
+// point 1e-3 (relative to the light's size) in front of the light's plane, 0.7 beyond its edge:
+// the spherical rectangle is thin, the float acos of nearly opposite edge normals loses half its
+// digits, and the directions no longer follow 1 / solid angle (chi2 1.3e5 on 48 dof, p = 0; 5.7 %
+// of the samples clamped onto an edge). Closer to the plane (3e-4, 1e-4) the solid angle itself
+// is off by up to 60 % while still above the 3e-4 sr cut-off: the light is too bright there.
+// triangles_edge_on_solid_angle: the same for sample_spherical_triangle (0.2 beyond an edge, 1e-3
+// above the plane, 4.6e-3 sr): 0.33 % of the samples end clamped on an edge (p = 8e-4 here;
+// on the direct test, 1e-3 above a bigger triangle, 15 % of the directions leave it, p = 0).
+// triangles_small_solid_angle: this mesh's triangles at 25 units (5e-4..8e-4 sr, just above the
+// cut-off): 0.24 % of the samples end on an edge (p = 0.62): see spherical_sampling_chi2_test.cpp.
 const std::string failing_today[] = {"rectangle_edge_on_solid_angle", "triangles_edge_on_solid_angle", "triangles_small_solid_angle"};
 
 std::vector<LightCase> light_cases(bool failing) {

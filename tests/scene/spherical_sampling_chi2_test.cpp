@@ -137,8 +137,9 @@ const DVec3 ta(0.2, -0.4, 1.0), tb(1.1, 0.1, 1.2), tc(-0.3, 0.7, 0.9);
 //   histogram rejects too (p = 2e-55, the excess in the cells at its vertices). At 1.1e-3 sr the
 //   worst is 2.5e-6 rad (p ~ 0.01-0.1 at 1e6); at 2.5e-3 sr 1.1e-6 (distance_16); at 1e-2 sr
 //   rounding level (5e-8, distance_8).
-// - a point 1e-3 in front of the triangle's plane, beyond an edge (a thin spherical triangle):
-//   through sample_emitter up to 10 % of the samples end clamped on an edge, p = 0.
+// - edge_on, a point 1e-3 in front of the triangle's plane, 0.6 past a vertex (a thin spherical
+//   triangle, 3.4e-4 sr): 15 % of the directions outside the triangle, 13.5 % by more than
+//   rounding (up to 4.9e-4 rad), p = 0.
 std::vector<TriangleCase> triangle_cases() {
   const DVec3 centroid = (ta + tb + tc) / 3.0, n = glm::normalize(glm::cross(tb - ta, tc - ta));
   const DVec3 beyond = tb + 0.6 * glm::normalize(tb - centroid);
