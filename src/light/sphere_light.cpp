@@ -65,14 +65,18 @@ float pdf(const SphereLight& l, const Vec3& x, const LightHit& y, LightSampling 
 }
 
 bool intersect(const SphereLight& l, const Vec3& x, const Vec3& wi, LightHit& hit) {
+  // the discriminant from the ray's distance to the centre (no cancellation from far away)
   const Vec3 f = x - l.center;
-  const float b = glm::dot(f, wi), c = glm::dot(f, f) - l.radius * l.radius;
-  const float disc = b * b - c;
+  const float b = glm::dot(f, wi);
+  const Vec3 perp = f - b * wi;
+  const float disc = l.radius * l.radius - glm::dot(perp, perp);
   if (disc < 0.0f) return false;
-  const float sq = std::sqrt(disc);
-  float t = -b - sq;
-  if (t <= 0.0f) t = -b + sq;  // from inside: the far side
-  if (t <= 0.0f) return false;
+  const float q = -(b + std::copysign(std::sqrt(disc), b));
+  const float c = glm::dot(f, f) - l.radius * l.radius;
+  float t0 = c / q, t1 = q;
+  if (t0 > t1) std::swap(t0, t1);
+  const float t = t0 > 0.0f ? t0 : t1;  // from inside: the far side
+  if (!(t > 0.0f)) return false;
   hit.p = x + t * wi;
   hit.n = glm::normalize(hit.p - l.center);
   return true;

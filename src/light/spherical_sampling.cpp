@@ -31,15 +31,18 @@ SphericalRectangle::SphericalRectangle(const Vec3& s, const Vec3& ex, const Vec3
   const Vec3 n1 = Vec3(-z0, 0.0f, x1) / std::sqrt(z0sq + x1 * x1);
   const Vec3 n2 = Vec3(0.0f, -z0, y1) / std::sqrt(z0sq + y1sq);
   const Vec3 n3 = Vec3(z0, 0.0f, -x0) / std::sqrt(z0sq + x0 * x0);
-  const float g0 = std::acos(std::clamp(-glm::dot(n0, n1), -1.0f, 1.0f));
-  const float g1 = std::acos(std::clamp(-glm::dot(n1, n2), -1.0f, 1.0f));
-  const float g2 = std::acos(std::clamp(-glm::dot(n2, n3), -1.0f, 1.0f));
-  const float g3 = std::acos(std::clamp(-glm::dot(n3, n0), -1.0f, 1.0f));
+  // the angle between -ni and nj by atan2 of |cross| and dot: acos of a dot near +-1 (a point
+  // close to the light's plane) keeps only half the digits
+  auto angle = [](const Vec3& a, const Vec3& b) { return std::atan2(glm::length(glm::cross(a, b)), -glm::dot(a, b)); };
+  const float g0 = angle(n0, n1), g1 = angle(n1, n2), g2 = angle(n2, n3), g3 = angle(n3, n0);
   b0 = n0.z;
   b1 = n2.z;
   b0sq = b0 * b0;
   k = 2.0f * pi - g2 - g3;
   solid_angle = std::max(0.0f, g0 + g1 - k);
+  // seen nearly edge-on the solid angle is a small difference of angles near 2 pi: no digits
+  // are left in it, and the light is then as well sampled by area (solid_angle 0 says so)
+  if (std::abs(z0) < 1e-3f * std::max(ex_length, ey_length)) solid_angle = 0.0f;
 }
 
 Vec2 SphericalRectangle::sample(float u, float v) const {
@@ -93,6 +96,13 @@ Vec3 sample_spherical_triangle(const Vec3& pa, const Vec3& pb, const Vec3& pc, c
   const float cbl = glm::length(cb);
   cb = cbl > 0.0f ? cb / cbl : Vec3(0.0f);
   return glm::normalize(z * b + std::sqrt(std::max(0.0f, 1.0f - z * z)) * cb);
+}
+
+bool use_spherical_triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& o, float omega) {
+  if (!(omega > 2e-3f)) return false;
+  const Vec3 n = glm::cross(b - a, c - a);
+  const float len = glm::length(n);  // twice the area
+  return len > 0.0f && std::abs(glm::dot(o - a, n)) / len > 1e-2f * std::sqrt(0.5f * len);
 }
 
 float sphere_cone_one_minus_cos(const Vec3& c, float r, const Vec3& o) {

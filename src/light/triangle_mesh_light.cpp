@@ -31,7 +31,7 @@ LightSample sample(const TriangleMeshLight& l, const std::vector<Texture>& textu
   if (glm::dot(x - t.p0, t.n) <= 0.0f && !l.emission.two_sided) return s;
   float b1, b2, solid_angle = 0.0f;
   if (strategy == LightSampling::SolidAngle) solid_angle = spherical_triangle_solid_angle(t.p0, t.p1, t.p2, x);
-  if (solid_angle > min_spherical_solid_angle) {
+  if (use_spherical_triangle(t.p0, t.p1, t.p2, x, solid_angle)) {
     // the direction, then where it meets the triangle's plane, as barycentrics
     const Vec3 w = sample_spherical_triangle(t.p0, t.p1, t.p2, x, u.x, u.y);
     const Vec3 e1 = t.p1 - t.p0, e2 = t.p2 - t.p0, s0 = x - t.p0;
@@ -66,7 +66,7 @@ float pdf(const TriangleMeshLight& l, const Vec3& x, const LightHit& y, LightSam
   const float pick = t.area / l.area;
   if (strategy == LightSampling::SolidAngle) {
     const float omega = spherical_triangle_solid_angle(t.p0, t.p1, t.p2, x);
-    if (omega > min_spherical_solid_angle) return pick / omega;
+    if (use_spherical_triangle(t.p0, t.p1, t.p2, x, omega)) return pick / omega;
   }
   return pick / t.area * g;
 }

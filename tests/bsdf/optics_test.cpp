@@ -15,15 +15,27 @@ Vec3 random_unit_upper(uint32_t i) {
   return Vec3(r * std::cos(phi), r * std::sin(phi), z);
 }
 
-TEST(Optics, ReflectMatchesFormula) {
+TEST(Optics, ReflectionIsTheMirrorImageAboutTheNormal) {
+  // the law of reflection, from its geometric properties (not the formula the code uses): the
+  // same angle to n, in the plane of incidence, on the other side of n; reflecting twice is the
+  // identity, and a tilted normal gives the rotated answer (invariance)
   const Vec3 n(0, 0, 1);
   for (uint32_t i = 0; i < 1000; ++i) {
     const Vec3 v = random_unit_upper(i);
     const Vec3 r = reflect(v, n);
-    const Vec3 expected = 2.0f * glm::dot(v, n) * n - v;
-    EXPECT_NEAR(glm::length(r - expected), 0.0f, 1e-6f);
     EXPECT_NEAR(glm::length(r), 1.0f, 1e-6f);
-    EXPECT_NEAR(glm::dot(r, n), glm::dot(v, n), 1e-6f);  // angle of reflection = angle of incidence
+    EXPECT_NEAR(r.z, v.z, 1e-6f);                                 // angle of reflection = angle of incidence
+    EXPECT_NEAR(glm::dot(glm::cross(v, n), r), 0.0f, 1e-6f);     // in the plane of incidence
+    EXPECT_NEAR(r.x, -v.x, 1e-6f);                                // the tangential part reversed
+    EXPECT_NEAR(r.y, -v.y, 1e-6f);
+    EXPECT_NEAR(glm::length(reflect(r, n) - v), 0.0f, 2e-6f);    // an involution
+    // rotate the whole configuration: reflect commutes with rotations
+    const Vec3 axis = glm::normalize(Vec3(0.3f, -0.7f, 0.2f + 0.001f * float(i)));
+    const float a = 0.001f * float(i);
+    auto rot = [&](const Vec3& w) {
+      return w * std::cos(a) + glm::cross(axis, w) * std::sin(a) + axis * glm::dot(axis, w) * (1.0f - std::cos(a));
+    };
+    EXPECT_NEAR(glm::length(reflect(rot(v), rot(n)) - rot(r)), 0.0f, 5e-6f);
   }
 }
 
@@ -79,14 +91,18 @@ TEST(Optics, FresnelNormalIncidenceGrazingAndComplement) {
     EXPECT_NEAR(fresnel_dielectric(0.0f, 1.0f, n2), 1.0f, 1e-6f);     // grazing
     EXPECT_NEAR(fresnel_dielectric(1e-4f, 1.0f, n2), 1.0f, 1e-3f);
   }
-  // R + T = 1 and reciprocity: R(θi, n1->n2) equals R(θt, n2->n1)
-  for (int i = 0; i <= 100; ++i) {
+  // energy conservation, R + T = 1, with T computed independently from the amplitude
+  // transmission coefficients (Born & Wolf): T = (n2 cos_t / n1 cos_i) (|t_s|^2 + |t_p|^2) / 2;
+  // and reciprocity: R(θi, n1->n2) equals R(θt, n2->n1)
+  for (int i = 1; i <= 100; ++i) {
     const float cos_i = float(i) / 100.0f;
     const float r = fresnel_dielectric(cos_i, 1.0f, 1.5f);
     EXPECT_GE(r, 0.0f);
     EXPECT_LE(r, 1.0f);
-    const float t = 1.0f - r;
-    EXPECT_NEAR(r + t, 1.0f, 1e-7f);
+    const double ci = cos_i, n1 = 1.0, n2 = 1.5, st = std::sqrt(1.0 - ci * ci) * n1 / n2, ct = std::sqrt(1.0 - st * st);
+    const double ts = 2.0 * n1 * ci / (n1 * ci + n2 * ct), tp = 2.0 * n1 * ci / (n2 * ci + n1 * ct);
+    const double t = (n2 * ct) / (n1 * ci) * 0.5 * (ts * ts + tp * tp);
+    EXPECT_NEAR(r + t, 1.0, 2e-6) << cos_i;
     const float sin_t = std::sqrt(1.0f - cos_i * cos_i) / 1.5f;
     const float cos_t = std::sqrt(1.0f - sin_t * sin_t);
     // float round trip through cos_t is ill-conditioned near grazing incidence

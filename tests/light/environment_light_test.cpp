@@ -6,6 +6,7 @@
 #include "lancer/light/environment_light.h"
 #include "lancer/render/renderer.h"
 #include "lancer/scene/scene.h"
+#include "support/chi2.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -123,6 +124,64 @@ TEST(EnvironmentLight, LookupFollowsMitsubasEnvmapConvention) {
   l.sin_rotation = 1.0f;
   const Rgb front = environment_radiance(EnvironmentLight{Rgb(1.0f), l.image}, Vec3(0, 0, 1));
   EXPECT_NEAR(glm::length(environment_radiance(l, Vec3(1, 0, 0)) - front), 0.0f, 1e-4f);
+}
+
+/// A sky gradient with a small bright sun (the image the Mitsuba cross-check uses too).
+std::shared_ptr<const EnvironmentImage> sky_with_sun(int w, int h, const Vec3& sun, float sun_radius) {
+  std::vector<Rgb> t;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const Vec3 d = environment_direction(Vec2((float(x) + 0.5f) / float(w), float(y) / float(h - 1)));
+      Rgb c = d.y > 0.0f ? glm::mix(Rgb(0.9f, 0.95f, 1.0f), Rgb(0.2f, 0.4f, 0.9f), d.y) : Rgb(0.25f, 0.2f, 0.15f);
+      if (glm::dot(d, sun) > std::cos(sun_radius)) c = Rgb(400.0f, 350.0f, 300.0f);
+      t.push_back(c);
+    }
+  }
+  return make_environment_image(w, h, std::move(t));
+}
+
+TEST(EnvironmentLight, SampledDirectionsFollowThePdfAndWeightsAreRadianceOverPdf) {
+  // chi-square of sample() against pdf_direction() for an image with a sun, unrotated and rotated
+  const Vec3 sun = glm::normalize(Vec3(0.4f, 0.6f, -0.5f));
+  for (const float degrees : {0.0f, 70.0f}) {
+    EnvironmentLight l;
+    l.image = sky_with_sun(64, 33, sun, 0.08f);
+    l.cos_rotation = std::cos(glm::radians(degrees));
+    l.sin_rotation = std::sin(glm::radians(degrees));
+    auto sampler = [&](const Vec2& u, float) -> std::optional<test::DirectionSample> {
+      const LightSample s = sample(l, u);
+      if (!s) return std::nullopt;
+      EXPECT_TRUE(s.infinite && !s.delta);
+      return test::DirectionSample(s.wi, s.pdf, s.radiance.g / s.pdf);
+    };
+    auto density = [&](const DVec3& w) { return double(pdf_direction(l, Vec3(w))); };
+    test::Chi2Options o;
+    o.name = "environment-" + std::to_string(int(degrees));
+    o.samples = 300000;
+    o.seed = test::chi2_seed(o.name);
+    o.value = [&](const DVec3& w) { return double(environment_radiance(l, Vec3(w)).g); };
+    o.weight_tolerance = 2e-3;
+    // the density is piecewise constant on the image's cells, whose edges cross the grid's: the
+    // cubature of its jumps (the sun's cells are 1e4 times the sky's) is good to a few 1e-3
+    o.integral_tolerance = 5e-3;
+    const test::Chi2Result r = test::chi2_direction_test(test::SphericalGrid::uniform(20, 40, DVec3(0, 1, 0)), sampler, density, o);
+    std::printf("%s\n", r.summary.c_str());
+    EXPECT_TRUE(r.passed()) << r.report;
+  }
+  // a constant environment samples the sphere uniformly
+  const EnvironmentLight flat{Rgb(2.0f)};
+  EXPECT_NEAR(pdf_direction(flat, Vec3(0, 0, 1)), 1.0 / (4.0 * M_PI), 1e-7);
+}
+
+TEST(EnvironmentLight, PowerIsPiRSquaredTimesTheIntegratedRadiance) {
+  // a constant L: pi r^2 4 pi L; an image of the same constant gives the same figure
+  EnvironmentLight c{Rgb(2.0f)};
+  c.scene_radius = 3.0f;
+  EXPECT_NEAR(power(c), M_PI * 9.0 * 4.0 * M_PI * 2.0, 1e-3);
+  EnvironmentLight i = c;
+  i.radiance = Rgb(1.0f);
+  i.image = make_environment_image(8, 9, std::vector<Rgb>(72, Rgb(2.0f)));
+  EXPECT_NEAR(power(i) / power(c), 1.0, 1e-3);
 }
 
 }  // namespace

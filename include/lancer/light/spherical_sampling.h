@@ -11,7 +11,8 @@ namespace lancer {
 struct SphericalRectangle {
   Vec3 o, x, y, z;
   float z0, z0sq, x0, y0, y0sq, x1, y1, y1sq, b0, b1, b0sq, k;
-  float solid_angle = 0.0f;
+  float solid_angle = 0.0f;  // 0 when o is within 1e-3 of the rectangle's size from its plane,
+                             // where float cannot resolve it (sample by area there)
   float ex_length = 0.0f, ey_length = 0.0f;
 
   SphericalRectangle(const Vec3& s, const Vec3& ex, const Vec3& ey, const Vec3& o);
@@ -22,8 +23,15 @@ struct SphericalRectangle {
 /// Solid angle of the triangle (a, b, c) seen from o (Van Oosterom & Strackee 1983).
 float spherical_triangle_solid_angle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& o);
 
-/// A unit direction from o uniformly distributed in the solid angle of triangle (a, b, c).
+/// A unit direction from o uniformly distributed in the solid angle of triangle (a, b, c); float
+/// precision holds above ~2e-3 sr and away from the triangle's plane (triangle lights sample by
+/// area elsewhere: use_spherical_triangle).
 Vec3 sample_spherical_triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& o, float u, float v);
+
+/// Whether a triangle light samples its solid angle from o (omega = its solid angle): above
+/// 2e-3 sr and not within 1e-2 of the triangle's size from its plane, where Arvo's construction
+/// loses its digits in float (tests/light/spherical_sampling_chi2_test.cpp measures it).
+bool use_spherical_triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& o, float omega);
 
 /// 1 - cos of the half-angle of the cone a sphere (centre c, radius r) subtends from o, computed
 /// without cancellation; 0 when o is inside.

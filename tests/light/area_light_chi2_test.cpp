@@ -1,12 +1,12 @@
-// Chi-square and pdf tests of area-light sampling (scene/emitter.h): the directions
-// sample_emitter draws from a reference point against emitter_pdf at the point where each
-// direction meets the light (intersected here analytically), for rectangles, disks, spheres and
-// triangle meshes, both strategies, from near, mid, far and grazing points and inside a sphere.
+// Chi-square and pdf tests of area-light sampling (light/): the directions sample_light draws
+// from a reference point against light_pdf at the point where each direction meets the light
+// (intersected here analytically, in double precision), for rectangles, disks, spheres and
+// triangle meshes, both strategies, from near, mid, far and grazing points and inside a sphere;
+// and light_pdf_direction (the light's own intersection) against the same density.
 // Correctness kind: each density is checked against the sampler's histogram and integrates to the
 // fraction of the light's area (or solid angle) that faces the point, computed here from the
-// geometry; nothing here is a golden. When the light contracts land, the adapter becomes a call
-// of the light's sample / pdf; the harness calls stay.
-#include "lancer/scene/emitter.h"
+// geometry; nothing here is a golden.
+#include "lancer/light/light.h"
 #include "support/chi2.h"
 #include "support/emitter_geometry.h"
 
@@ -24,7 +24,7 @@ using test::Chi2Options;
 using test::Chi2Result;
 using test::DirectionSample;
 using test::first_hit;
-using test::LightHit;
+using test::TestHit;
 using test::SphericalGrid;
 
 constexpr float radiance = 3.0f;
@@ -38,66 +38,67 @@ DVec3 rotate(const DVec3& v) {
 
 const DVec3 light_centre(0.3, -0.2, 1.0);
 
-Emitter make_rectangle() {
-  Emitter e;
-  e.kind = EmitterKind::Rectangle;
+RenderLight make_rectangle() {
+  RectangleLight e;
   e.edge_u = Vec3(rotate(DVec3(1.2, 0.0, 0.0)));
   e.edge_v = Vec3(rotate(DVec3(0.0, 0.8, 0.0)));
   e.corner = Vec3(light_centre - 0.5 * DVec3(e.edge_u) - 0.5 * DVec3(e.edge_v));
-  e.radiance = Rgb(radiance);
-  prepare_emitter(e);
+  e.emission.radiance = Rgb(radiance);
+  prepare(e);
   return e;
 }
 
-Emitter make_disk() {
-  Emitter e;
-  e.kind = EmitterKind::Disk;
+RenderLight make_disk() {
+  DiskLight e;
   e.center = Vec3(light_centre);
   e.normal = Vec3(rotate(DVec3(0.0, 0.0, 1.0)));
   e.radius = 0.6f;
-  e.radiance = Rgb(radiance);
-  prepare_emitter(e);
+  e.emission.radiance = Rgb(radiance);
+  prepare(e);
   return e;
 }
 
-Emitter make_sphere(bool two_sided) {
-  Emitter e;
-  e.kind = EmitterKind::Sphere;
+RenderLight make_sphere(bool two_sided) {
+  SphereLight e;
   e.center = Vec3(light_centre);
   e.radius = 0.5f;
-  e.two_sided = two_sided;
-  e.radiance = Rgb(radiance);
-  prepare_emitter(e);
+  e.emission.two_sided = two_sided;
+  e.emission.radiance = Rgb(radiance);
+  prepare(e);
   return e;
 }
 
 /// Three triangles: a sloped quad of two and a smaller, differently tilted one beside it, all
 /// facing the light's +z side, not overlapping as seen from any of the reference points.
-Emitter make_triangles() {
-  Emitter e;
-  e.kind = EmitterKind::Triangles;
+RenderLight make_triangles() {
+  TriangleMeshLight e;
   auto p = [](double x, double y, double z) { return Vec3(light_centre + rotate(DVec3(x, y, z))); };
-  e.triangles.push_back({p(-0.6, -0.5, 0.0), p(0.6, -0.5, 0.0), p(0.6, 0.0, 0.15)});
-  e.triangles.push_back({p(-0.6, -0.5, 0.0), p(0.6, 0.0, 0.15), p(-0.6, 0.0, 0.15)});
-  e.triangles.push_back({p(-0.4, 0.1, 0.1), p(0.5, 0.2, 0.05), p(0.0, 0.6, 0.0)});
-  e.radiance = Rgb(radiance);
-  prepare_emitter(e);
+  auto tri = [](const Vec3& a, const Vec3& b, const Vec3& c) {
+    EmitterTriangle t{a, b, c};
+    t.n = glm::normalize(glm::cross(b - a, c - a));
+    return t;
+  };
+  e.triangles.push_back(tri(p(-0.6, -0.5, 0.0), p(0.6, -0.5, 0.0), p(0.6, 0.0, 0.15)));
+  e.triangles.push_back(tri(p(-0.6, -0.5, 0.0), p(0.6, 0.0, 0.15), p(-0.6, 0.0, 0.15)));
+  e.triangles.push_back(tri(p(-0.4, 0.1, 0.1), p(0.5, 0.2, 0.05), p(0.0, 0.6, 0.0)));
+  e.emission.radiance = Rgb(radiance);
+  prepare(e);
   return e;
 }
 
 struct LightCase {
   std::string name;
-  Emitter (*make)();
+  RenderLight (*make)();
   DVec3 offset;  // of the reference point from the light's centre, in the light's frame (+z = front)
   LightSampling strategy;
   bool edge_on = false;  // x close to the light's plane: the grid is a band about its normal
 };
 
-Emitter rectangle() { return make_rectangle(); }
-Emitter disk() { return make_disk(); }
-Emitter sphere() { return make_sphere(false); }
-Emitter two_sided_sphere() { return make_sphere(true); }
-Emitter triangles() { return make_triangles(); }
+RenderLight rectangle() { return make_rectangle(); }
+RenderLight disk() { return make_disk(); }
+RenderLight sphere() { return make_sphere(false); }
+RenderLight two_sided_sphere() { return make_sphere(true); }
+RenderLight triangles() { return make_triangles(); }
 
 void PrintTo(const LightCase& c, std::ostream* os) { *os << c.name; }  // test names without bytes
 
@@ -105,41 +106,51 @@ class EmitterChi2 : public ::testing::TestWithParam<LightCase> {};
 
 TEST_P(EmitterChi2, DirectionsFollowEmitterPdfAtTheirHitPoint) {
   const LightCase& c = GetParam();
-  const Emitter e = c.make();
+  const RenderLight e = c.make();
   const DVec3 xd = light_centre + rotate(c.offset);
   const Vec3 x(xd);
   const std::vector<Texture> no_textures;
-  // the adapter: today's sample_emitter, and emitter_pdf where the direction meets the light.
-  // The sample's direction is taken in double from x to the sampled point (the float wi is ~1e-7
+  // the adapter: the light's sample, and its pdf where the direction meets the light. The
+  // sample's direction is taken in double from x to the sampled point (the float wi is ~1e-7
   // rad off, which from 200 units misses a light's edge by 2e-5), and its pdf is checked against
-  // emitter_pdf at that same point, as the integrator's MIS asks it for a hit point.
-  uint64_t inconsistent_wi = 0, off_light = 0;
+  // light_pdf at that same point, as the integrator's MIS asks it for a hit point.
+  uint64_t inconsistent_wi = 0, off_light = 0, direction_pdf_mismatch = 0;
   auto sample = [&](const Vec2& u, float u1) -> std::optional<DirectionSample> {
-    EmitterSample ls;
-    if (!sample_emitter(e, no_textures, x, u, u1, c.strategy, ls)) return std::nullopt;
+    const LightSample ls = sample_light(e, no_textures, x, u, u1, c.strategy);
+    if (!ls) return std::nullopt;
     const DVec3 w = glm::normalize(DVec3(ls.p) - xd);
     if (glm::length(DVec3(ls.wi) - w) > 1e-5) ++inconsistent_wi;
     DirectionSample s(w, ls.pdf, double(ls.radiance.r) / ls.pdf);
-    // the triangle sample_emitter picks for u1 (its CDF search: EmitterSample does not name it)
+    // the triangle sample_light picks for u1 (its CDF search: LightSample does not name it)
     uint32_t primitive = 0;
-    if (e.kind == EmitterKind::Triangles) {
-      const auto it = std::upper_bound(e.triangle_cdf.begin(), e.triangle_cdf.end(), u1);
-      primitive = uint32_t(std::min(size_t(it - e.triangle_cdf.begin()), e.triangles.size() - 1));
+    if (const auto* m = std::get_if<TriangleMeshLight>(&e)) {
+      const auto it = std::upper_bound(m->cdf.begin(), m->cdf.end(), u1);
+      primitive = uint32_t(std::min(size_t(it - m->cdf.begin()), m->triangles.size() - 1));
     }
-    s.point_pdf = emitter_pdf(e, x, ls.p, ls.n, primitive, c.strategy);
+    // the hit normal as a ray would report it: the front side (ls.n faces x)
+    Vec3 front = ls.n;
+    if (const auto* m = std::get_if<TriangleMeshLight>(&e)) front = m->triangles[primitive].n;
+    if (const auto* r = std::get_if<RectangleLight>(&e)) front = r->normal;
+    if (const auto* d = std::get_if<DiskLight>(&e)) front = d->normal;
+    if (const auto* sp = std::get_if<SphereLight>(&e)) front = glm::normalize(ls.p - sp->center);
+    s.point_pdf = light_pdf(e, x, LightHit{ls.p, front, primitive}, c.strategy);
     if (!test::on_light(e, DVec3(ls.p), primitive)) ++off_light;
+    // the light's own direction form (its own intersection) agrees, away from edges and from a
+    // sphere's limb (where the area density goes as 1 / cos and a rounded direction meets it elsewhere)
+    const float pd = light_pdf_direction(e, x, ls.wi, c.strategy);
+    if (pd > 0.0f && std::abs(glm::dot(ls.n, ls.wi)) > 0.1f && std::abs(pd - ls.pdf) > 1e-2f * ls.pdf) ++direction_pdf_mismatch;
     return s;
   };
   // the harness asks the density and then the value at each sample's direction: one hit test
   DVec3 last_w(NAN);
-  std::optional<LightHit> last_hit;
-  auto hit_along = [&](const DVec3& w) -> const std::optional<LightHit>& {
+  std::optional<TestHit> last_hit;
+  auto hit_along = [&](const DVec3& w) -> const std::optional<TestHit>& {
     if (w != last_w) last_w = w, last_hit = first_hit(e, xd, w);
     return last_hit;
   };
   auto pdf = [&](const DVec3& w) {
-    const std::optional<LightHit>& hit = hit_along(w);
-    return hit ? double(emitter_pdf(e, x, Vec3(hit->p), Vec3(hit->n), hit->primitive, c.strategy)) : 0.0;
+    const std::optional<TestHit>& hit = hit_along(w);
+    return hit ? double(light_pdf(e, x, LightHit{Vec3(hit->p), Vec3(hit->n), hit->primitive}, c.strategy)) : 0.0;
   };
   Chi2Options o;
   o.name = "emitter-" + c.name;
@@ -150,12 +161,12 @@ TEST_P(EmitterChi2, DirectionsFollowEmitterPdfAtTheirHitPoint) {
   // edge meets the exact hit test or not by rounding: sample_triangle and SphericalRectangle
   // clamp the directions they put a few ulps outside onto the edge, ~1e-5..1e-4 of them
   o.max_edge_miss_fraction = 2e-4;
-  if (e.kind == EmitterKind::Sphere && c.strategy == LightSampling::Area) {
+  if (std::holds_alternative<SphereLight>(e) && c.strategy == LightSampling::Area) {
     // a point of the sphere rounded outward by its float coordinates (up to ~3e-7) is seen past
     // the sphere when its cos < sqrt(2 x 3e-7 / r) ~ 1e-3: up to ~5e-4 of the samples
     o.max_edge_miss_fraction = 1e-3;
     // there the pdf goes as 1 / cos: float cos of 1e-4 (a 5e-5 fraction) differs by 1e-3
-    // between sample_emitter and emitter_pdf, which round it in different orders
+    // between sample and pdf, which round it in different orders
     o.max_mismatch_fraction = 1e-4;
     // and the density has an integrable 1 / sqrt singularity at the limb, which the cubature
     // (depth-limited) underestimates by ~3e-3 of the total
@@ -163,8 +174,8 @@ TEST_P(EmitterChi2, DirectionsFollowEmitterPdfAtTheirHitPoint) {
   }
   // radiance leaving the hit point towards x (one-sided lights emit on their front side)
   o.value = [&](const DVec3& w) {
-    const std::optional<LightHit>& hit = hit_along(w);
-    return hit && (e.two_sided || glm::dot(hit->n, w) < 0.0) ? double(radiance) : 0.0;
+    const std::optional<TestHit>& hit = hit_along(w);
+    return hit && (test::two_sided(e) || glm::dot(hit->n, w) < 0.0) ? double(radiance) : 0.0;
   };
   const SphericalGrid grid = test::light_grid(e, xd, c.edge_on);
   const Chi2Result r = test::chi2_direction_test(grid, sample, pdf, o);
@@ -172,29 +183,24 @@ TEST_P(EmitterChi2, DirectionsFollowEmitterPdfAtTheirHitPoint) {
   EXPECT_TRUE(r.passed()) << r.report;
   EXPECT_EQ(inconsistent_wi, 0u) << "samples whose wi does not point at their point";
   EXPECT_EQ(off_light, 0u) << "samples whose point is not on the light";
+  EXPECT_LE(double(direction_pdf_mismatch), 1e-3 * double(r.accepted)) << "light_pdf_direction disagrees with the sample's pdf";
 }
 
-// Cases that fail today, each a finding, instantiated as DISABLED_FailingToday/EmitterChi2.*
-// (gtest and CTest skip them; run them with --gtest_also_run_disabled_tests):
-//
-// rectangle_edge_on_solid_angle: solid-angle sampling of a rectangle (SphericalRectangle) from a
-// point 1e-3 (relative to the light's size) in front of the light's plane, 0.7 beyond its edge:
-// the spherical rectangle is thin, the float acos of nearly opposite edge normals loses half its
-// digits, and the directions no longer follow 1 / solid angle (chi2 1.3e5 on 48 dof, p = 0; 5.7 %
-// of the samples clamped onto an edge). Closer to the plane (3e-4, 1e-4) the solid angle itself
-// is off by up to 60 % while still above the 3e-4 sr cut-off: the light is too bright there.
-// triangles_edge_on_solid_angle: the same for sample_spherical_triangle (0.2 beyond an edge, 1e-3
-// above the plane, 4.6e-3 sr): 0.33 % of the samples end clamped on an edge (p = 8e-4 here;
-// on the direct test, 1e-3 above a bigger triangle, 15 % of the directions leave it, p = 0).
-// triangles_small_solid_angle: this mesh's triangles at 25 units (5e-4..8e-4 sr, just above the
-// cut-off): 0.24 % of the samples end on an edge (p = 0.62): see spherical_sampling_chi2_test.cpp.
-const std::string failing_today[] = {"rectangle_edge_on_solid_angle", "triangles_edge_on_solid_angle", "triangles_small_solid_angle"};
+// Cases that failed before the fixes of the precision findings (kept in the suite): solid-angle
+// sampling of a rectangle (SphericalRectangle) from a point 1e-3 (relative to the light's size)
+// in front of the light's plane, 0.7 beyond its edge: the float acos of nearly opposite edge
+// normals lost half its digits (chi2 1.3e5 on 48 dof, p = 0; closer to the plane the solid angle
+// was off by up to 60 %); angles are now atan2(|cross|, dot), and within 1e-3 of the plane the
+// light samples by area. Triangles 1e-3 above their plane, and at 5e-4..8e-4 sr: Arvo's
+// construction put 0.2-15 % of the directions outside (spherical_sampling_chi2_test.cpp); triangle
+// lights now sample by area below 2e-3 sr and within 1e-2 of their size from the plane.
+const std::string failing_today[] = {""};
 
 std::vector<LightCase> light_cases(bool failing) {
   std::vector<LightCase> cases;
   struct Shape {
     const char* name;
-    Emitter (*make)();
+    RenderLight (*make)();
   };
   struct Place {
     const char* name;
@@ -248,7 +254,7 @@ TEST(EmitterChi2Plain, OneSidedLightsAreDarkFromBehindAndSphereFromInside) {
   // no sample and no density where no light can arrive
   const std::vector<Texture> none;
   struct Case {
-    Emitter e;
+    RenderLight e;
     DVec3 offset;
   };
   for (const Case& c : {Case{make_rectangle(), {0.1, 0.2, -0.5}}, Case{make_disk(), {0.1, 0.2, -0.5}},
@@ -258,13 +264,13 @@ TEST(EmitterChi2Plain, OneSidedLightsAreDarkFromBehindAndSphereFromInside) {
       int sampled = 0, dense = 0;
       for (int i = 0; i < 1000; ++i) {
         const Vec2 u((i % 37 + 0.5f) / 37.0f, (i / 37 + 0.5f) / 28.0f);
-        EmitterSample ls;
-        if (sample_emitter(c.e, none, x, u, 0.5f, s, ls)) ++sampled;
+        if (sample_light(c.e, none, x, u, 0.5f, s)) ++sampled;
         const DVec3 w = glm::normalize(light_centre - DVec3(x) + 0.3 * DVec3(u.x - 0.5, u.y - 0.5, 0.0));
-        if (auto hit = first_hit(c.e, DVec3(x), w); hit && emitter_pdf(c.e, x, Vec3(hit->p), Vec3(hit->n), 0, s) > 0.0f) ++dense;
+        if (auto hit = first_hit(c.e, DVec3(x), w); hit && light_pdf(c.e, x, LightHit{Vec3(hit->p), Vec3(hit->n), 0}, s) > 0.0f) ++dense;
+        if (light_pdf_direction(c.e, x, Vec3(w), s) > 0.0f) ++dense;
       }
-      EXPECT_EQ(sampled, 0) << int(c.e.kind) << " " << light_sampling_name(s);
-      EXPECT_EQ(dense, 0) << int(c.e.kind) << " " << light_sampling_name(s);
+      EXPECT_EQ(sampled, 0) << c.e.index() << " " << light_sampling_name(s);
+      EXPECT_EQ(dense, 0) << c.e.index() << " " << light_sampling_name(s);
     }
   }
 }

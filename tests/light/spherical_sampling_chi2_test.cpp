@@ -4,7 +4,7 @@
 // themselves (the density must integrate to 1); the sphere's cone against its closed form.
 // Correctness kind: uniform density on the shape's solid angle, and solid angles, both from the
 // geometry; nothing here is a golden.
-#include "lancer/scene/spherical_sampling.h"
+#include "lancer/light/spherical_sampling.h"
 #include "support/chi2.h"
 #include "support/ray_shapes.h"
 
@@ -129,7 +129,9 @@ TEST_P(SphericalTriangleChi2, DirectionsAreUniformInTheTrianglesSolidAngle) {
 
 const DVec3 ta(0.2, -0.4, 1.0), tb(1.1, 0.1, 1.2), tc(-0.3, 0.7, 0.9);
 
-// Failing today (findings):
+// Failing today (findings) for the raw sampler, which is why triangle lights sample by area below
+// 2e-3 sr and within 1e-2 of their size from the plane (use_spherical_triangle; the light-level
+// cases in area_light_chi2_test.cpp pass):
 // - small solid angles: at 4.4e-4 sr (just above the 3e-4 sr below which emitters switch to area
 //   sampling) 0.4 % of the directions fall outside the triangle, by up to 3.3e-6 rad (1.6e-4 of
 //   its angular size; 40 float ulps), nearly all with u1 < 0.1 or > 0.9, i.e. along edge (a, b):
@@ -205,7 +207,8 @@ TEST_P(SphericalRectangleChi2, DirectionsAreUniformInTheRectanglesSolidAngle) {
   EXPECT_LE(double(clamped), 1e-5 * double(r.samples)) << "samples clamped onto an edge";
 }
 
-// Failing today (findings):
+// Failing today (findings) for the raw sampler at extremes the rectangle light no longer uses
+// (it samples by area within 1e-3 of its size from its plane and below 3e-4 sr):
 // - edge_on: from a point 1e-3 (or 3e-4, 1e-4) in front of the rectangle's plane, 0.3 beyond an
 //   edge, the float acos of nearly opposite edge normals loses half its digits: the solid angle
 //   is off by 0.3 % (1e-3), 10 % (3e-4 beyond a y edge) and 60 % (1e-4 beyond x1), and the

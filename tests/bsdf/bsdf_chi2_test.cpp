@@ -1,12 +1,12 @@
-// Chi-square and pdf/weight tests of today's GGX sampling (render/microfacet.h): visible-normal
-// reflection (what scatter_glossy_reflection draws) and the rough dielectric lobe that
-// scatter_rough_interface draws inline, reproduced here from the same microfacet functions.
-// Correctness kind: sampled directions against densities derived in closed form (Heitz 2018,
-// Walter et al. 2007), weights against a test-local f cos; nothing here is a golden.
-// When the material contracts land, each adapter below becomes a call of the material's
-// sample / pdf / eval; the harness calls stay.
-#include "lancer/render/microfacet.h"
-#include "lancer/render/optics.h"
+// Chi-square and pdf/weight tests of the BSDF contracts (bsdf/): every sampled lobe against its
+// own pdf, the pdf integrated over the sphere (to 1, or to the lobe's success fraction), and
+// weight = f cos / pdf against an f cos written out here from the published formulas (GGX with
+// height-correlated Smith, Heitz 2018; Walter et al. 2007 with the radiance 1 / eta^2), for
+// diffuse, conductor, dielectric (from inside too, into total internal reflection), thin and
+// glTF metallic-roughness lobes. Correctness kind: closed forms; nothing here is a golden.
+#include "lancer/bsdf/bsdf.h"
+#include "lancer/bsdf/microfacet.h"
+#include "lancer/bsdf/optics.h"
 #include "support/chi2.h"
 
 #include <gtest/gtest.h>
@@ -80,14 +80,15 @@ class GgxReflectionChi2 : public ::testing::TestWithParam<ReflectionCase> {};
 TEST_P(GgxReflectionChi2, DirectionsFollowReflectionPdfAndWeightsAreFcosOverPdf) {
   const auto [alpha, theta] = GetParam();
   const Vec3 wo = incidence(theta);
-  // the adapter: today's sampling code path (scatter_glossy_reflection), white conductor (F = 1)
-  auto sample = [&](const Vec2& u, float) -> std::optional<DirectionSample> {
-    const Vec3 h = ggx::sample_visible_normal(wo, alpha, u);
-    const Vec3 wi = reflect(wo, h);
-    if (wi.z <= 0.0f) return std::nullopt;
-    return DirectionSample(wi, ggx::reflection_pdf(wo, wi, alpha), ggx::g2(wo, wi, alpha) / ggx::g1(wo, alpha));
+  // the contract: a white conductor (F0 = 1: Schlick's F is 1)
+  const Bsdf b = ConductorBsdf{Rgb(1.0f), alpha};
+  auto sample = [&](const Vec2& u, float u1) -> std::optional<DirectionSample> {
+    const BsdfSample bs = lancer::sample(b, wo, u1, u);
+    if (!bs) return std::nullopt;
+    EXPECT_EQ(bs.lobe, lobe::glossy | lobe::reflection);
+    return DirectionSample(bs.wi, bs.pdf, bs.weight.g);
   };
-  auto pdf = [&](const DVec3& w) { return double(ggx::reflection_pdf(wo, Vec3(w), alpha)); };
+  auto pdf = [&](const DVec3& w) { return double(lancer::pdf(b, wo, Vec3(w))); };
   Chi2Options o;
   o.name = "ggx-reflection-a" + std::to_string(alpha) + "-t" + std::to_string(int(theta));
   o.samples = 200000;
@@ -124,25 +125,6 @@ struct Interface {
   float alpha, eta_i, eta_t;  // eta_i on wo's side (+z)
 };
 
-/// One lobe sample as scatter_rough_interface draws it (one of k samples; the 1/k is left out).
-std::optional<DirectionSample> sample_rough_dielectric(const Interface& m, const Vec3& wo, const Vec2& u, float u1,
-                                                       const std::function<double(const DVec3&)>& pdf) {
-  const Vec3 h = ggx::sample_visible_normal(wo, m.alpha, u);
-  const float c = glm::dot(wo, h);
-  Vec3 wt(0.0f);
-  float cos_t = 0.0f;
-  const bool transmits = refract(wo, h, m.eta_i / m.eta_t, wt, cos_t);
-  const float fr = transmits ? fresnel_dielectric(c, cos_t, m.eta_i, m.eta_t) : 1.0f;
-  const float p_reflect = fr;  // luminance(F) / (luminance(F) + luminance(1 - F))
-  if (u1 < p_reflect) {
-    const Vec3 wi = 2.0f * c * h - wo;
-    if (wi.z <= 0.0f) return std::nullopt;
-    return DirectionSample(wi, pdf(DVec3(wi)), fr * ggx::g2(wo, wi, m.alpha) / ggx::g1(wo, m.alpha) / p_reflect);
-  }
-  if (wt.z >= 0.0f) return std::nullopt;
-  return DirectionSample(wt, pdf(DVec3(wt)), (1.0f - fr) * ggx::g2(wo, wt, m.alpha) / ggx::g1(wo, m.alpha) / (1.0f - p_reflect));
-}
-
 /// The density of that sample in solid angle (Walter et al. 2007 with visible normals):
 /// reflection F D_wo(h) / (4 wo.h); transmission (1 - F) D_wo(h) eta_t^2 |wi.h| / (eta_i wo.h + eta_t wi.h)^2.
 double rough_dielectric_pdf(const Interface& m, const Vec3& wo, const DVec3& wi) {
@@ -165,8 +147,8 @@ double rough_dielectric_pdf(const Interface& m, const Vec3& wo, const DVec3& wi)
   return (1.0 - f) * vndf * m.eta_t * m.eta_t * std::abs(ih) / (denom * denom);
 }
 
-/// f |cos wi| (Walter's BSDF), transmission without the 1 / eta^2 of radiance transport when
-/// radiance_scaling is false (lancer's convention today: issue 14, item I).
+/// f |cos wi| (Walter's BSDF), transmission with the 1 / eta^2 of radiance transport when
+/// radiance_scaling is true (lancer's convention, as pbrt-v4's and Mitsuba 3's: issue 14, item I).
 double rough_dielectric_fcos(const Interface& m, const Vec3& wo, const DVec3& wi, bool radiance_scaling) {
   const DVec3 o(wo);
   const double a = m.alpha;
@@ -202,8 +184,18 @@ class RoughDielectricChi2 : public ::testing::TestWithParam<DielectricCase> {};
 Chi2Result run_dielectric(const DielectricCase& c, bool radiance_scaling) {
   const Vec3 wo = incidence(c.theta_degrees);
   const Interface m = c.m;
+  // the contract: a plain dielectric (no scale, tint or metal part: the choice probability is F)
+  DielectricBsdf d;
+  d.eta = m.eta_t / m.eta_i;
+  d.alpha = m.alpha;
+  const Bsdf b = d;
+  // the density checked is Walter's, written out here; the contract's own pdf must equal it too
   auto pdf = [m, wo](const DVec3& w) { return rough_dielectric_pdf(m, wo, w); };
-  auto sample = [m, wo, pdf](const Vec2& u, float u1) { return sample_rough_dielectric(m, wo, u, u1, pdf); };
+  auto sample = [b, wo](const Vec2& u, float u1) -> std::optional<DirectionSample> {
+    const BsdfSample bs = lancer::sample(b, wo, u1, u);
+    if (!bs) return std::nullopt;
+    return DirectionSample(bs.wi, bs.pdf, bs.weight.g);
+  };
   Chi2Options o;
   o.name = "rough-dielectric-a" + std::to_string(m.alpha) + "-eta" + std::to_string(m.eta_i) + "-" + std::to_string(m.eta_t) + "-t" +
            std::to_string(int(c.theta_degrees)) + (c.centre_on_reflection ? "-r" : "-t");
@@ -220,7 +212,7 @@ Chi2Result run_dielectric(const DielectricCase& c, bool radiance_scaling) {
 }
 
 TEST_P(RoughDielectricChi2, DirectionsFollowWalterPdfAndWeightsAreFcosOverPdf) {
-  const Chi2Result r = run_dielectric(GetParam(), false);
+  const Chi2Result r = run_dielectric(GetParam(), true);
   EXPECT_TRUE(r.passed()) << r.report;
 }
 
@@ -235,14 +227,6 @@ INSTANTIATE_TEST_SUITE_P(
                       DielectricCase{smooth_glass, 45.0f, false}, DielectricCase{smooth_glass, 45.0f, true},
                       DielectricCase{Interface{1.0f, 1.0f, 1.5f}, 45.0f, false}),
     [](const ::testing::TestParamInfo<DielectricCase>& info) { return case_name(info.param); });
-
-// Radiance crossing an interface should be scaled by (eta_i / eta_t)^2 (pbrt-v4 and Mitsuba 3 do,
-// in radiance transport; issue 14, item I). Today's weights leave it out, so weight ==
-// eval / pdf holds only for the unscaled eval above; enable this when item I is fixed.
-TEST(RoughDielectricChi2Radiance, DISABLED_TransmissionWeightsCarryTheEtaSquaredFactor) {
-  const Chi2Result r = run_dielectric(DielectricCase{glass_from_air, 45.0f, false}, true);
-  EXPECT_EQ(r.weight_mismatches, 0u) << r.report;
-}
 
 }  // namespace
 }  // namespace lancer
