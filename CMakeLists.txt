@@ -54,16 +54,17 @@ add_executable(lancer ${LANCER_APP_SOURCES})
 target_link_libraries(lancer PRIVATE lancer_core CLI11::CLI11 fmt::fmt TBB::tbb nlohmann_json::nlohmann_json)
 target_include_directories(lancer PRIVATE src)
 
-# Procedural meshes for the sample scenes (dense OBJ files are generated, not committed).
+# Procedural meshes for the sample scenes (dense OBJ files are generated into the build folder,
+# next to the binary, where scenes find them: see include/lancer/io/asset_path.h).
 add_executable(lancer-mkmesh tools/mkmesh.cpp)
 target_link_libraries(lancer-mkmesh PRIVATE glm::glm)
-set(LANCER_GENERATED_MESH_DIR ${CMAKE_SOURCE_DIR}/scenes/meshes/generated)
+set(LANCER_GENERATED_MESH_DIR ${CMAKE_BINARY_DIR}/scenes/meshes/generated)
 add_custom_command(
   OUTPUT ${LANCER_GENERATED_MESH_DIR}/knot.obj
   COMMAND ${CMAKE_COMMAND} -E make_directory ${LANCER_GENERATED_MESH_DIR}
   COMMAND lancer-mkmesh knot 200000 ${LANCER_GENERATED_MESH_DIR}/knot.obj
   DEPENDS lancer-mkmesh
-  COMMENT "Generating scenes/meshes/generated/knot.obj")
+  COMMENT "Generating ${LANCER_GENERATED_MESH_DIR}/knot.obj")
 add_custom_target(scene_meshes ALL DEPENDS ${LANCER_GENERATED_MESH_DIR}/knot.obj)
 
 if(LANCER_BUILD_TESTS)

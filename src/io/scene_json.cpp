@@ -4,6 +4,7 @@
 #include "io/json_reader.h"
 #include "io/json_transform.h"
 #include "lancer/core/error.h"
+#include "lancer/io/asset_path.h"
 #include "lancer/io/environment_loader.h"
 #include "lancer/io/obj_reader.h"
 #include "lancer/render/filter.h"
@@ -274,12 +275,23 @@ struct Parser {
     return mesh;
   }
 
-  uint32_t obj_mesh(JsonObject& s) {
+  /// The file a "file" key names, found by resolve_asset; fails naming the places tried.
+  std::string asset(JsonObject& s, const char* kind) {
     const std::string rel = s.get_string("file");
-    const std::string path = (std::filesystem::path(base_dir) / rel).lexically_normal().string();
+    std::vector<std::string> tried;
+    const std::string path = resolve_asset(base_dir, rel, &tried);
+    if (path.empty()) {
+      std::string places;
+      for (const std::string& t : tried) places += (places.empty() ? "" : ", ") + t;
+      s.fail("file", fmt::format("{} file \"{}\" not found (looked in: {})", kind, rel, places));
+    }
+    return path;
+  }
+
+  uint32_t obj_mesh(JsonObject& s) {
+    const std::string path = asset(s, "OBJ");
     auto it = obj_meshes.find(path);
     if (it != obj_meshes.end()) return it->second;
-    if (!std::filesystem::exists(path)) s.fail("file", fmt::format("OBJ file \"{}\" not found", path));
     const uint32_t id = add_mesh(read_obj(path));
     obj_meshes[path] = id;
     return id;
@@ -313,9 +325,7 @@ struct Parser {
       shape.geometry = add_mesh(make_box_mesh(Vec3(lo), Vec3(hi)));
       s.check_unused({"type", "name", "material", "transform", "motion", "min", "max"});
     } else if (type == "gltf") {
-      const std::string rel = s.get_string("file");
-      const std::string path = (std::filesystem::path(base_dir) / rel).lexically_normal().string();
-      if (!std::filesystem::exists(path)) s.fail("file", fmt::format("glTF file \"{}\" not found", path));
+      const std::string path = asset(s, "glTF");
       s.check_unused({"type", "name", "material", "transform", "file"});
       append_gltf(scene, path, shape.world_from_object, gltf);
       return;  // the file's own shapes and materials were added
@@ -409,11 +419,9 @@ struct Parser {
   void environment(JsonObject e) {
     Environment env;
     if (e.has("file")) {
-      const std::string name = e.get_string("file");
-      const std::filesystem::path p = std::filesystem::path(name).is_absolute() ? std::filesystem::path(name)
-                                                                               : std::filesystem::path(base_dir) / name;
+      const std::string p = asset(e, "environment image");
       try {
-        env = load_environment_image(p.string());
+        env = load_environment_image(p);
       } catch (const UsageError& err) {
         e.fail("file", err.what());
       }
