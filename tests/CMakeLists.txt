@@ -4,7 +4,8 @@ include(GoogleTest)
 
 file(GLOB_RECURSE LANCER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER LANCER_TEST_SOURCES EXCLUDE REGEX "/(assets|stability)/")
-list(APPEND LANCER_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/support/test_scenes.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/gltf_fixture.cpp)
+list(APPEND LANCER_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/support/test_scenes.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/gltf_fixture.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/support/gltf_render.cpp)
 add_executable(lancer_tests ${LANCER_TEST_SOURCES})
 target_link_libraries(lancer_tests PRIVATE lancer_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(lancer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

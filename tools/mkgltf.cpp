@@ -131,7 +131,10 @@ struct Doc {
   void add_mesh_node(const Mesh& m, int material, const std::string& name) {
     node({{"name", name}, {"mesh", mesh(m, material, name)}});
   }
+  /// A punctual light; `intensity` is given in lancer's W/sr (W/m^2 for directional lights) and
+  /// written in glTF's candela (lux), which lancer divides by 683 lm/W when it reads them.
   int light(json l) {
+    l["intensity"] = l["intensity"].get<double>() * 683.0;
     j["extensions"]["KHR_lights_punctual"]["lights"].push_back(l);
     return int(j["extensions"]["KHR_lights_punctual"]["lights"].size() - 1);
   }

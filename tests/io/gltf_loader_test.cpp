@@ -97,7 +97,7 @@ TEST(GltfCameras, PerspectiveCameraGivesTheSameImageAsTheNativeCamera) {
   f.root({{"mesh", 0}});
   f.j["cameras"].push_back({{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"aspectRatio", 1.0}, {"znear", 0.1}}}});
   f.root({{"camera", 0}, {"translation", {0.3, 0.2, 4}}});
-  f.j["extensions"]["KHR_lights_punctual"]["lights"].push_back({{"type", "point"}, {"intensity", 5}});
+  f.j["extensions"]["KHR_lights_punctual"]["lights"].push_back({{"type", "point"}, {"intensity", 5 * 683}});  // 5 W/sr
   f.root({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}, {"translation", {1, 1, 2}}});
   Scene g = load(f, "camera");
   EXPECT_EQ(g.render.width, 512);
@@ -164,7 +164,7 @@ TEST(GltfLights, PunctualLightsFollowNodesAndTheSpotFormula) {
   EXPECT_EQ(spot.kind, LightKind::Spot);
   EXPECT_NEAR(spot.position.y, 3.0, 1e-12);
   EXPECT_NEAR(spot.direction.y, -1.0, 1e-12);
-  EXPECT_FLOAT_EQ(spot.intensity.g, 4.0f);  // colour x intensity
+  EXPECT_FLOAT_EQ(spot.intensity.g, 4.0f / 683.0f);  // colour x intensity (candela) / 683 lm/W
   EXPECT_FLOAT_EQ(spot.cos_inner, std::cos(0.2f));
   EXPECT_FLOAT_EQ(spot.range, 10.0f);
   // irradiance at a point 0.35 rad off axis, 2 below the light
@@ -181,7 +181,7 @@ TEST(GltfLights, PunctualLightsFollowNodesAndTheSpotFormula) {
   const float scale = 1.0f / std::max(0.001f, std::cos(0.2f) - std::cos(0.5f));
   const float falloff = std::pow(std::clamp((std::cos(angle) - std::cos(0.5f)) * scale, 0.0f, 1.0f), 2.0f);
   const float window = std::pow(std::clamp(1.0f - std::pow(d / 10.0f, 4.0f), 0.0f, 1.0f), 2.0f);
-  EXPECT_NEAR(sample_light(r, p).irradiance.r, 8.0f * falloff * window / (d * d), 1e-5f);
+  EXPECT_NEAR(sample_light(r, p).irradiance.r, 8.0f / 683.0f * falloff * window / (d * d), 1e-8f);
   EXPECT_EQ(s.lights[1].kind, LightKind::Directional);
 }
 

@@ -26,6 +26,16 @@ struct GltfFixture {
     j["accessors"].push_back(a);
     return int(j["accessors"].size() - 1);
   }
+  /// A float accessor of `type` (SCALAR, VEC2, ... MAT4) holding v.
+  int floats(const std::vector<float>& v, const std::string& type);
+  /// An integer accessor (componentType 5120-5125) of `type` holding v; each element padded to
+  /// 4 bytes (the alignment vertex attributes need) when pad is set.
+  int integers(const std::vector<int>& v, int component_type, const std::string& type, bool normalized, bool pad = true);
+  /// A textured-material-ready quad: the square [-1, 1]^2 in z = 0 facing +z (corners top-left,
+  /// top-right, bottom-right, bottom-left), with extra attributes ({"TEXCOORD_0", accessor} ...).
+  int quad_mesh(nlohmann::json attributes, int material);
+  /// An image file next to the document (uri) and a texture on it with a REPEAT/LINEAR sampler.
+  int texture(const std::string& uri);
   /// A triangle mesh of float positions (and optional indices accessor); returns the mesh index.
   int triangle_mesh(const std::vector<float>& xyz, int indices = -1, int material = -1) {
     const int v = view(xyz.data(), xyz.size() * 4);

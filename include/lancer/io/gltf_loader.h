@@ -15,6 +15,10 @@ struct GltfOptions {
   bool ignore_required_extensions = false;
   double shutter_open = 0.0;          // seconds: node animations are sampled over [open, close]
   double shutter_close = 0.0;         // (equal: the scene as it is at `open`)
+  // KHR_lights_punctual intensities are photometric (candela, lux): lancer's radiant intensity
+  // (W/sr) and irradiance (W/m^2) are them divided by this luminous efficacy, the 683 lm/W that
+  // Blender's glTF exporter multiplies its Watts by (docs/gltf.md, "Light units"); 1 reads them as W.
+  double lumens_per_watt = 683.0;
 };
 
 /// Loads a glTF file as a whole scene (camera, lights, default light rig when needed).

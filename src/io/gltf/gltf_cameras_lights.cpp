@@ -80,7 +80,9 @@ void read_node_light(Context& c, const tinygltf::Node& node, int node_index, con
   Light l;
   l.name = g.name;
   const Rgb color = g.color.size() == 3 ? Rgb(float(g.color[0]), float(g.color[1]), float(g.color[2])) : Rgb(1.0f);
-  l.intensity = color * float(g.intensity);
+  // photometric (cd, lx) to radiometric (W/sr, W/m^2): the same factor for every light type
+  if (!(c.options.lumens_per_watt > 0.0)) throw SceneError(fmt::format("{}: lumens per watt must be > 0", c.file));
+  l.intensity = color * float(g.intensity / c.options.lumens_per_watt);
   l.position = point(m, DVec3(0.0));
   l.direction = direction(m, DVec3(0, 0, -1));
   l.range = g.range > 0.0 ? float(g.range) : 0.0f;
