@@ -46,7 +46,7 @@ void gltf_brdf_eval(benchmark::State& state) {
   m.kind = MaterialKind::Pbr;
   m.metallic = 0.3f;
   m.roughness = 0.4f;
-  const PbrPoint p = resolve_pbr(m, {}, Vec2(0.0f));
+  const PbrPoint p = resolve_pbr(m, {}, SurfaceInteraction{});
   const Vec3 n(0, 0, 1), wo = glm::normalize(Vec3(0.3f, 0.1f, 1.0f));
   uint32_t i = 0;
   for (auto _ : state) {

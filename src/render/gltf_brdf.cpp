@@ -8,14 +8,14 @@
 
 namespace lancer {
 
-PbrPoint resolve_pbr(const Material& m, const std::vector<Texture>& textures, const Vec2& uv) {
+PbrPoint resolve_pbr(const Material& m, const std::vector<Texture>& textures, const SurfaceInteraction& si) {
   PbrPoint p;
-  p.base_color = m.albedo;
-  if (m.albedo_texture >= 0) p.base_color *= Rgb(eval_texture(textures[size_t(m.albedo_texture)], uv));
+  p.base_color = m.albedo * Rgb(si.color);
+  if (m.albedo_texture >= 0) p.base_color *= Rgb(eval_texture(textures[size_t(m.albedo_texture)], si.uv_of(m.albedo_uv)));
   p.metallic = m.metallic;
   p.roughness = m.roughness;
   if (m.metallic_roughness_texture >= 0) {
-    const Vec4 mr = eval_texture(textures[size_t(m.metallic_roughness_texture)], uv);
+    const Vec4 mr = eval_texture(textures[size_t(m.metallic_roughness_texture)], si.uv_of(m.metallic_roughness_uv));
     p.metallic *= mr.b;
     p.roughness *= mr.g;
   }
@@ -26,6 +26,7 @@ PbrPoint resolve_pbr(const Material& m, const std::vector<Texture>& textures, co
   p.dielectric_f0 = glm::min(Rgb(r * r) * m.specular_color, Rgb(1.0f));
   p.specular = m.specular_factor;
   p.transmission = m.transmission;
+  if (m.transmission_texture >= 0) p.transmission *= eval_texture(textures[size_t(m.transmission_texture)], si.uv_of(m.transmission_uv)).r;
   return p;
 }
 

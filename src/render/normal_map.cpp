@@ -3,9 +3,9 @@
 
 namespace lancer {
 
-void apply_normal_map(const Texture& map, float scale, SurfaceInteraction& si) {
+void apply_normal_map(const Texture& map, const Vec2& uv, float scale, SurfaceInteraction& si) {
   if (si.tangent.w == 0.0f) return;
-  const Vec4 texel = eval_texture(map, si.uv);
+  const Vec4 texel = eval_texture(map, uv);
   Vec3 tn(2.0f * texel.x - 1.0f, 2.0f * texel.y - 1.0f, 2.0f * texel.z - 1.0f);
   tn.x *= scale;
   tn.y *= scale;

@@ -217,18 +217,18 @@ void WhittedIntegrator::shade(const PendingRay& pr, SurfaceInteraction& si, cons
   }
   if (front || m.back_face == BackFace::Shade) {
     Rgb emission = m.emission;
-    if (m.emission_texture >= 0) emission *= Rgb(eval_texture(m_scene.textures[size_t(m.emission_texture)], si.uv));
+    if (m.emission_texture >= 0) emission *= Rgb(eval_texture(m_scene.textures[size_t(m.emission_texture)], si.uv_of(m.emission_uv)));
     if (m.emits()) emission *= emission_mis_weight(pr, si);
     radiance += pr.weight * (emission + m.ambient);
   }
-  if (m.normal_texture >= 0) apply_normal_map(m_scene.textures[size_t(m.normal_texture)], m.normal_scale, si);
+  if (m.normal_texture >= 0) apply_normal_map(m_scene.textures[size_t(m.normal_texture)], si.uv_of(m.normal_uv), m.normal_scale, si);
   const bool can_bounce = pr.depth < m_options.max_depth;
 
   if (interface) {
     InterfaceWeights w;
     float roughness = m.roughness;
     if (m.kind == MaterialKind::Pbr) {
-      const PbrPoint p = resolve_pbr(m, m_scene.textures, si.uv);
+      const PbrPoint p = resolve_pbr(m, m_scene.textures, si);
       roughness = p.roughness;
       w.specular = (1.0f - p.metallic) * p.specular;
       w.extra_reflection = p.metallic * fresnel_schlick(p.base_color, std::abs(glm::dot(si.ns, wo)));
@@ -305,7 +305,7 @@ void WhittedIntegrator::shade(const PendingRay& pr, SurfaceInteraction& si, cons
       break;
     }
     case MaterialKind::Pbr: {
-      const PbrPoint p = resolve_pbr(m, m_scene.textures, si.uv);
+      const PbrPoint p = resolve_pbr(m, m_scene.textures, si);
       const bool smooth = p.roughness < smooth_roughness;
       const ggx::Frame frame = lobe_frame(si.ns, si.ng, wo);
       const Vec3 wo_l = frame.to_local(wo);

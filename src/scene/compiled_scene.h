@@ -14,6 +14,8 @@ struct CompiledMesh {
   std::vector<Vec3> positions;  // one padding element past the end, for Embree's 16-byte reads
   std::vector<Vec3> normals;
   std::vector<Vec2> uvs;
+  std::vector<Vec2> uvs1;
+  std::vector<Vec4> colors;
   std::vector<Vec4> tangents;
   std::vector<uint32_t> indices;
   std::vector<std::vector<Vec3>> motion_steps;  // vertex motion, each padded like positions
@@ -41,7 +43,7 @@ struct CompiledObject {
 /// The transform of a moving instance at ray time t in [0, 1], interpolated as Embree does.
 Mat4 motion_transform(const std::vector<InstanceStep>& steps, float t);
 
-/// What an alpha-tested mesh's filter needs: its uvs and its material's coverage.
+/// What an alpha-tested mesh's filter needs: its uvs, vertex colours and its material's coverage.
 struct AlphaCoverage {
   const CompiledMesh* mesh = nullptr;
   const Material* material = nullptr;

@@ -46,6 +46,8 @@ CompiledMesh object_space_mesh(const TriangleMesh& mesh, bool vertex_motion) {
   out.motion_steps = padded_steps(mesh, vertex_motion, nullptr);
   out.normals = mesh.normals;
   out.uvs = mesh.uvs;
+  out.uvs1 = mesh.uvs1;
+  out.colors = mesh.colors;
   out.tangents = mesh.tangents;
   out.indices = mesh.indices;
   return out;
@@ -67,6 +69,8 @@ CompiledMesh baked_mesh(const TriangleMesh& mesh, const DMat4& m, bool vertex_mo
     out.normals.emplace_back(len > 0.0 ? Vec3(tn / len) : Vec3(0.0f));
   }
   out.uvs = mesh.uvs;
+  out.uvs1 = mesh.uvs1;
+  out.colors = mesh.colors;
   const glm::dmat3 lin(m);
   out.tangents.reserve(mesh.tangents.size());
   for (const Vec4& t : mesh.tangents) {
@@ -114,13 +118,28 @@ void set_motion(CompiledObject& object, std::vector<InstanceStep> steps) {
 bool accept_alpha(const void* user, uint32_t prim, float u, float v, uint32_t ray_hash) {
   const auto& a = *static_cast<const AlphaCoverage*>(user);
   float alpha = a.material->alpha;
-  if (a.texture && !a.mesh->uvs.empty()) {
-    const uint32_t* idx = &a.mesh->indices[3 * size_t(prim)];
-    const Vec2 uv = (1.0f - u - v) * a.mesh->uvs[idx[0]] + u * a.mesh->uvs[idx[1]] + v * a.mesh->uvs[idx[2]];
-    alpha *= eval_texture(*a.texture, uv).a;
+  const uint32_t* idx = &a.mesh->indices[3 * size_t(prim)];
+  const UvMapping& map = a.material->albedo_uv;
+  const std::vector<Vec2>& uvs = map.set == 1 ? a.mesh->uvs1 : a.mesh->uvs;
+  if (a.texture && !uvs.empty()) {
+    const Vec2 uv = (1.0f - u - v) * uvs[idx[0]] + u * uvs[idx[1]] + v * uvs[idx[2]];
+    alpha *= eval_texture(*a.texture, map.apply(uv)).a;
+  }
+  if (!a.mesh->colors.empty()) {
+    alpha *= (1.0f - u - v) * a.mesh->colors[idx[0]].a + u * a.mesh->colors[idx[1]].a + v * a.mesh->colors[idx[2]].a;
   }
   if (a.material->alpha_mode == AlphaMode::Mask) return alpha >= a.material->alpha_cutoff;
   return unit_float(ray_hash) < alpha;
+}
+
+/// Whether a quad's texture uvs are the rectangle emitter's own parameters (0,0) (1,0) (1,1) (0,1).
+bool rectangle_uvs(const TriangleMesh& mesh, const UvMapping& map) {
+  const std::vector<Vec2>& uvs = map.set == 1 ? mesh.uvs1 : mesh.uvs;
+  const Vec2 corners[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  if (uvs.size() != 4) return false;
+  for (int i = 0; i < 4; ++i)
+    if (glm::length(map.apply(uvs[size_t(i)]) - corners[i]) > 1e-6f) return false;
+  return true;
 }
 
 void set_instance_transform(CompiledObject& object, const DMat4& render_from_object) {
@@ -240,7 +259,7 @@ void Scene::commit(const AccelOptions& options) {
     object.material = shape.material;
     const Material& mat = materials[shape.material];
     object.needs_uv = mat.albedo_texture >= 0 || mat.metallic_roughness_texture >= 0 || mat.normal_texture >= 0 ||
-                      mat.emission_texture >= 0;
+                      mat.emission_texture >= 0 || mat.transmission_texture >= 0;
     const DMat4 m = render_from_world * shape.world_at(render.shutter_open);
     const bool moving = shutter && shape.motion.size() >= 2;
     c->motion |= moving;
@@ -406,7 +425,8 @@ void Scene::build_emitters(Compiled& c, const DMat4& render_from_world) const {
       const DMat4 m = render_from_world * shape.world_at(render.shutter_open);
       const bool mirrored = glm::determinant(glm::dmat3(m)) < 0.0;
       auto at = [&](uint32_t i) { return DVec3(m * glm::dvec4(DVec3(mesh.positions[i]), 1.0)); };
-      const bool quad = mesh.positions.size() == 4 && mesh.indices == std::vector<uint32_t>{0, 1, 2, 0, 2, 3};
+      const bool quad = mesh.positions.size() == 4 && mesh.indices == std::vector<uint32_t>{0, 1, 2, 0, 2, 3} &&
+                        (e.texture < 0 || (!mirrored && rectangle_uvs(mesh, mat.emission_uv)));
       if (quad) {
         const DVec3 p0 = at(0), eu = at(1) - p0, ev = at(3) - p0;
         const bool parallelogram = glm::length(at(2) - (at(1) + ev)) <= 1e-9 * (glm::length(eu) + glm::length(ev));
@@ -423,7 +443,10 @@ void Scene::build_emitters(Compiled& c, const DMat4& render_from_world) const {
           uint32_t a = mesh.indices[i], b = mesh.indices[i + 1], cc = mesh.indices[i + 2];
           if (mirrored) std::swap(b, cc);
           EmitterTriangle t{Vec3(at(a)), Vec3(at(b)), Vec3(at(cc))};
-          if (!mesh.uvs.empty()) t.uv0 = mesh.uvs[a], t.uv1 = mesh.uvs[b], t.uv2 = mesh.uvs[cc];
+          // the emission slot's uvs (an affine transform commutes with the barycentric blend)
+          const UvMapping& map = mat.emission_uv;
+          const std::vector<Vec2>& uvs = map.set == 1 ? mesh.uvs1 : mesh.uvs;
+          if (!uvs.empty()) t.uv0 = map.apply(uvs[a]), t.uv1 = map.apply(uvs[b]), t.uv2 = map.apply(uvs[cc]);
           e.triangles.push_back(t);  // zero-area ones too: triangle i = primitive i (never picked)
         }
       }

@@ -51,6 +51,8 @@ void triangle_point(const CompiledMesh& mesh, uint32_t prim, float u, float v, f
     si.p_shadow = si.p + lift;
   }
   if (!mesh.uvs.empty()) si.uv = b0 * mesh.uvs[i0] + u * mesh.uvs[i1] + v * mesh.uvs[i2];
+  if (!mesh.uvs1.empty()) si.uv1 = b0 * mesh.uvs1[i0] + u * mesh.uvs1[i1] + v * mesh.uvs1[i2];
+  if (!mesh.colors.empty()) si.color = b0 * mesh.colors[i0] + u * mesh.colors[i1] + v * mesh.colors[i2];
   if (!mesh.tangents.empty()) {
     const Vec3 t = b0 * Vec3(mesh.tangents[i0]) + u * Vec3(mesh.tangents[i1]) + v * Vec3(mesh.tangents[i2]);
     si.tangent = Vec4(t, mesh.tangents[i0].w < 0.0f ? -1.0f : 1.0f);

@@ -4,6 +4,7 @@
 
 #include "lancer/core/color.h"
 #include "lancer/core/math.h"
+#include "lancer/scene/interaction.h"
 #include "lancer/scene/material.h"
 #include "lancer/scene/texture.h"
 
@@ -11,7 +12,7 @@
 
 namespace lancer {
 
-/// A Pbr material evaluated at one point (factors x textures).
+/// A Pbr material evaluated at one point (factors x textures x vertex colour).
 struct PbrPoint {
   Rgb base_color{1.0f};
   float metallic = 0.0f;
@@ -25,7 +26,8 @@ struct PbrPoint {
 /// Below this roughness a surface is a delta (mirror/glass) lobe, traced with specular rays.
 constexpr float smooth_roughness = 0.01f;
 
-PbrPoint resolve_pbr(const Material& m, const std::vector<Texture>& textures, const Vec2& uv);
+/// Each texture is read at its slot's uv (set and transform); the base colour is multiplied by the vertex colour.
+PbrPoint resolve_pbr(const Material& m, const std::vector<Texture>& textures, const SurfaceInteraction& si);
 
 /// f(wo, wi) cos(theta_i) split into the diffuse layer and the GGX specular lobe (zero for
 /// smooth surfaces, whose lobe is a delta traced by specular rays); n on the side of wo.

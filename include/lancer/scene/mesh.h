@@ -14,6 +14,8 @@ struct TriangleMesh {
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;     // empty, or one per position (shading normals)
   std::vector<Vec2> uvs;         // empty, or one per position
+  std::vector<Vec2> uvs1;        // a second uv set (Material::UvMapping::set 1): empty, or one per position
+  std::vector<Vec4> colors;      // vertex colours (linear RGBA, multiply the base colour and coverage): empty, or one per position
   std::vector<Vec4> tangents;    // empty, or one per position: xyz tangent (along +u), w = bitangent sign
   std::vector<uint32_t> indices; // three per triangle, counter-clockwise = front
   std::vector<std::vector<Vec3>> motion_positions;  // vertex motion: positions at evenly spaced

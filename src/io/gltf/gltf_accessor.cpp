@@ -122,8 +122,14 @@ int component_count(int type) {
   }
 }
 
-std::vector<float> read_floats(const tinygltf::Model& model, int index, int expected_components, const std::string& file) {
+int accessor_components(const tinygltf::Model& model, int index, const std::string& file) {
+  return component_count(accessor_at(model, index, file).type);
+}
+
+std::vector<float> read_floats(const tinygltf::Model& model, int index, int expected_components, const std::string& file,
+                               bool normalize_integers) {
   const tinygltf::Accessor& a = accessor_at(model, index, file);
+  const bool normalized = a.normalized || (normalize_integers && a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT);
   const std::string where = where_of(a, index, file);
   const int nc = component_count(a.type);
   const int cs = component_size(a.componentType);
@@ -136,7 +142,7 @@ std::vector<float> read_floats(const tinygltf::Model& model, int index, int expe
   if (a.bufferView >= 0) {
     const Span s = view_span(model, a.bufferView, a.byteOffset, a.count, element, true, where);
     for (size_t i = 0; i < a.count; ++i)
-      for (int c = 0; c < nc; ++c) out[i * nc + c] = decode(s.base + i * s.stride + size_t(c) * cs, a.componentType, a.normalized);
+      for (int c = 0; c < nc; ++c) out[i * nc + c] = decode(s.base + i * s.stride + size_t(c) * cs, a.componentType, normalized);
   }
   if (a.sparse.isSparse) {
     const auto& sp = a.sparse;
@@ -151,7 +157,7 @@ std::vector<float> read_floats(const tinygltf::Model& model, int index, int expe
       const uint32_t target = decode_index(is.base + size_t(k) * ics, sp.indices.componentType);
       if (target >= a.count) throw SceneError(fmt::format("{}: sparse index {} is past the accessor's {} elements", where, target, a.count));
       for (int c = 0; c < nc; ++c) {
-        out[size_t(target) * nc + c] = decode(vs.base + size_t(k) * element + size_t(c) * cs, a.componentType, a.normalized);
+        out[size_t(target) * nc + c] = decode(vs.base + size_t(k) * element + size_t(c) * cs, a.componentType, normalized);
       }
     }
   }

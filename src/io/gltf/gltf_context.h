@@ -15,14 +15,16 @@
 namespace lancer::gltf {
 
 struct Context {
+  Context(const tinygltf::Model& m, std::string f, Scene& s, GltfOptions o)
+      : model(m), file(std::move(f)), scene(s), options(std::move(o)) {}
   const tinygltf::Model& model;
   std::string file;
   Scene& scene;
   GltfOptions options;
   std::map<std::pair<int, bool>, int32_t> textures;      // (glTF texture, sRGB) -> Scene::textures
   std::map<int, uint32_t> materials;                     // glTF material (-1 = default) -> Scene::materials
-  std::map<std::pair<int, int>, uint32_t> primitives;    // (mesh, primitive) -> Scene::meshes
-  std::vector<bool> material_needs_tangents;             // by glTF material (has a normal map)
+  std::map<std::pair<int, int>, uint32_t> primitives;    // (mesh, primitive) -> Scene::meshes (not deformed)
+  std::map<int, std::vector<int>> material_texcoords;    // glTF material -> the TEXCOORD_n read into uvs, uvs1
   bool camera_found = false;
   Camera camera;
   int camera_aspect_width = 0, camera_aspect_height = 0;  // image size suggested by the camera
@@ -38,6 +40,9 @@ uint32_t material_for(Context& c, int gltf_material);
 
 /// The scene texture for a glTF textureInfo index, decoded as sRGB or linear; -1 when none.
 int32_t texture_for(Context& c, int gltf_texture, bool srgb, const std::string& used_by);
+
+/// The scene mesh of a glTF primitive (shared by its nodes).
+uint32_t primitive_mesh(Context& c, int mesh, int primitive);
 
 /// A number from an extension object (JSON integers included), or fallback when absent.
 double ext_number(const tinygltf::Value& obj, const char* key, double fallback);

@@ -2,11 +2,9 @@
 // mesh primitives; then the camera (or a framing one) and the default light rig.
 #include "lancer/io/gltf_loader.h"
 
-#include "io/gltf/gltf_accessor.h"
 #include "io/gltf/gltf_animation.h"
 #include "io/gltf/gltf_context.h"
 #include "io/gltf/gltf_images.h"
-#include "io/gltf/gltf_mesh_tangents.h"
 #include "lancer/core/error.h"
 #include "lancer/core/log.h"
 
@@ -27,8 +25,9 @@ namespace {
 using gltf::Context;
 
 const std::set<std::string> supported_extensions = {
-    "KHR_lights_punctual",        "KHR_materials_transmission", "KHR_materials_ior",
+    "KHR_lights_punctual",        "KHR_materials_transmission",      "KHR_materials_ior",
     "KHR_materials_volume",       "KHR_materials_emissive_strength", "KHR_materials_specular",
+    "KHR_texture_transform",      "KHR_mesh_quantization",
 };
 
 tinygltf::Model read_model(const std::string& path, const GltfOptions& options, const std::string* bytes = nullptr,
@@ -79,63 +78,6 @@ DMat4 node_transform(const tinygltf::Node& n) {
   return m;
 }
 
-uint32_t primitive_mesh(Context& c, int mesh_index, int prim_index) {
-  const auto key = std::make_pair(mesh_index, prim_index);
-  if (auto it = c.primitives.find(key); it != c.primitives.end()) return it->second;
-  const tinygltf::Mesh& gm = c.model.meshes[size_t(mesh_index)];
-  const tinygltf::Primitive& p = gm.primitives[size_t(prim_index)];
-  const std::string at = fmt::format("{}, primitive {}", gltf::where(c, "meshes", mesh_index, gm.name), prim_index);
-  auto attribute = [&](const char* name) {
-    const auto it = p.attributes.find(name);
-    return it == p.attributes.end() ? -1 : it->second;
-  };
-  if (attribute("POSITION") < 0) throw SceneError(at + ": no POSITION attribute");
-  TriangleMesh mesh;
-  mesh.name = gm.name;
-  const std::vector<float> pos = gltf::read_floats(c.model, attribute("POSITION"), 3, c.file);
-  for (size_t i = 0; i + 2 < pos.size(); i += 3) mesh.positions.emplace_back(pos[i], pos[i + 1], pos[i + 2]);
-  const size_t nv = mesh.positions.size();
-  auto same_count = [&](size_t n, const char* name) {
-    if (n != nv) throw SceneError(fmt::format("{}: {} has {} elements, POSITION has {}", at, name, n, nv));
-  };
-  if (attribute("NORMAL") >= 0) {
-    const std::vector<float> n = gltf::read_floats(c.model, attribute("NORMAL"), 3, c.file);
-    same_count(n.size() / 3, "NORMAL");
-    for (size_t i = 0; i + 2 < n.size(); i += 3) mesh.normals.emplace_back(n[i], n[i + 1], n[i + 2]);
-  }
-  if (attribute("TEXCOORD_0") >= 0) {
-    const std::vector<float> t = gltf::read_floats(c.model, attribute("TEXCOORD_0"), 2, c.file);
-    same_count(t.size() / 2, "TEXCOORD_0");
-    for (size_t i = 0; i + 1 < t.size(); i += 2) mesh.uvs.emplace_back(t[i], t[i + 1]);
-  }
-  if (p.indices >= 0) {
-    mesh.indices = gltf::read_indices(c.model, p.indices, c.file);
-    for (size_t i = 0; i < mesh.indices.size(); ++i) {
-      if (mesh.indices[i] >= nv) {
-        throw SceneError(fmt::format("{}: index {} (element {} of accessors[{}]) is past the vertex count {}", at,
-                                     mesh.indices[i], i, p.indices, nv));
-      }
-    }
-  } else {
-    for (uint32_t i = 0; i < nv; ++i) mesh.indices.push_back(i);
-  }
-  mesh.indices.resize(mesh.indices.size() / 3 * 3);
-  const uint32_t material = gltf::material_for(c, p.material);
-  if (c.scene.materials[material].normal_texture >= 0) {
-    if (attribute("TANGENT") >= 0) {
-      const std::vector<float> t = gltf::read_floats(c.model, attribute("TANGENT"), 4, c.file);
-      same_count(t.size() / 4, "TANGENT");
-      for (size_t i = 0; i + 3 < t.size(); i += 4) mesh.tangents.emplace_back(t[i], t[i + 1], t[i + 2], t[i + 3] < 0 ? -1.0f : 1.0f);
-    } else {
-      gltf::generate_tangents(mesh);
-    }
-  }
-  const uint32_t id = uint32_t(c.scene.meshes.size());
-  c.scene.meshes.push_back(std::move(mesh));
-  c.primitives[key] = id;
-  return id;
-}
-
 /// World transforms of a node at every sample time; the first is the shutter-open pose.
 using Poses = std::vector<DMat4>;
 
@@ -183,8 +125,8 @@ void visit(Context& c, int node_index, const Poses& parent, std::vector<int>& pa
       }
       Shape s;
       s.name = node.name.empty() ? gm.name : node.name;
-      s.geometry = primitive_mesh(c, node.mesh, int(pi));
       s.material = gltf::material_for(c, gm.primitives[pi].material);
+      s.geometry = gltf::primitive_mesh(c, node.mesh, int(pi));
       s.world_from_object = m;
       if (moving) s.motion = keys_of(c, world);
       c.scene.shapes.push_back(s);
@@ -204,6 +146,23 @@ void visit(Context& c, int node_index, const Poses& parent, std::vector<int>& pa
   path.push_back(node_index);
   for (int child : node.children) visit(c, child, world, path);
   path.pop_back();
+}
+
+/// MASK and BLEND materials whose coverage is 1 everywhere (factor alpha 1, no base colour
+/// texture, no vertex alpha below 1 on their meshes) need no alpha test.
+void opaque_when_fully_covered(Context& c) {
+  std::set<uint32_t> partly;
+  for (const Shape& s : c.scene.shapes) {
+    if (s.kind != GeometryKind::Mesh) continue;
+    for (const Vec4& col : c.scene.meshes[s.geometry].colors)
+      if (col.a < 1.0f) partly.insert(s.material);
+  }
+  for (const auto& [index, id] : c.materials) {
+    Material& m = c.scene.materials[id];
+    if (index >= 0 && m.alpha_mode != AlphaMode::Opaque && m.alpha >= 1.0f && m.albedo_texture < 0 && !partly.count(id)) {
+      m.alpha_mode = AlphaMode::Opaque;
+    }
+  }
 }
 
 void read_nodes(Context& c, const DMat4& world_from_file) {
@@ -231,6 +190,7 @@ void read_nodes(Context& c, const DMat4& world_from_file) {
   }
   std::vector<int> path;
   for (int r : roots) visit(c, r, Poses(c.times.size(), world_from_file), path);
+  opaque_when_fully_covered(c);
 }
 
 /// A camera on the +z side of the bounding box, framing it with a 40 degree field of view.
@@ -281,7 +241,7 @@ bool has_emitters(const Scene& scene) {
 
 void append_gltf(Scene& scene, const std::string& path, const DMat4& world_from_file, const GltfOptions& options) {
   const tinygltf::Model model = read_model(path, options);
-  Context c{model, path, scene, options, {}, {}, {}, {}, false, {}, 0, 0, {}, {}};
+  Context c{model, path, scene, options};
   read_nodes(c, world_from_file);
 }
 
@@ -302,7 +262,7 @@ namespace {
 Scene build_scene(const tinygltf::Model& model, const std::string& path, const GltfOptions& options) {
   Scene scene;
   scene.source = path;
-  Context c{model, path, scene, options, {}, {}, {}, {}, false, {}, 0, 0, {}, {}};
+  Context c{model, path, scene, options};
   scene.render.shutter_open = options.shutter_open;
   scene.render.shutter_close = options.shutter_close;
   read_nodes(c, DMat4(1.0));

@@ -1,6 +1,7 @@
 // glTF materials and textures to lancer's Pbr material (field by field in docs/gltf.md).
 #include "io/gltf/gltf_context.h"
 #include "io/gltf/gltf_images.h"
+#include "io/gltf/gltf_texture_transform.h"
 #include "lancer/core/error.h"
 #include "lancer/core/log.h"
 
@@ -23,18 +24,6 @@ WrapMode wrap_mode(int gl) {
 const tinygltf::Value* ext(const tinygltf::ExtensionMap& map, const char* name) {
   const auto it = map.find(name);
   return it == map.end() ? nullptr : &it->second;
-}
-
-void warn_texcoord(const Context& c, int texcoord, const std::string& used_by) {
-  if (texcoord != 0) {
-    warn_once("gltf-texcoord", fmt::format("{}: {} uses TEXCOORD_{}; lancer reads TEXCOORD_0 only", c.file, used_by, texcoord));
-  }
-}
-
-void warn_texture_transform(const Context& c, const tinygltf::ExtensionMap& map, const std::string& used_by) {
-  if (ext(map, "KHR_texture_transform")) {
-    warn_once("gltf-texture-transform", fmt::format("{}: {}: KHR_texture_transform is not supported (ignored)", c.file, used_by));
-  }
 }
 
 int ext_texture_index(const tinygltf::Value& obj, const char* key) {
@@ -99,24 +88,42 @@ uint32_t material_for(Context& c, int index) {
     } else {
       m.albedo = Rgb(1.0f);
     }
-    m.albedo_texture = texture_for(c, pbr.baseColorTexture.index, true, at + " baseColorTexture");
-    warn_texcoord(c, pbr.baseColorTexture.texCoord, at + " baseColorTexture");
-    warn_texture_transform(c, pbr.baseColorTexture.extensions, at);
-    m.metallic = float(pbr.metallicFactor);
-    m.roughness = float(pbr.roughnessFactor);
-    m.metallic_roughness_texture = texture_for(c, pbr.metallicRoughnessTexture.index, false, at + " metallicRoughnessTexture");
-    m.normal_texture = texture_for(c, g.normalTexture.index, false, at + " normalTexture");
-    m.normal_scale = float(g.normalTexture.scale);
+    // every texture slot: its uv set (any TEXCOORD_n; the material's first two are kept) and transform
+    TextureRef base = texture_ref(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, pbr.baseColorTexture.extensions);
+    TextureRef mr = texture_ref(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                                pbr.metallicRoughnessTexture.extensions);
+    TextureRef normal = texture_ref(g.normalTexture.index, g.normalTexture.texCoord, g.normalTexture.extensions);
+    TextureRef emissive = texture_ref(g.emissiveTexture.index, g.emissiveTexture.texCoord, g.emissiveTexture.extensions);
+    TextureRef transmission;
+    const tinygltf::Value* tx = ext(g.extensions, "KHR_materials_transmission");
+    if (tx && tx->Has("transmissionTexture")) transmission = texture_ref(tx->Get("transmissionTexture"));
     if (g.emissiveFactor.size() == 3) {
       m.emission = Rgb(float(g.emissiveFactor[0]), float(g.emissiveFactor[1]), float(g.emissiveFactor[2]));
     }
-    m.emission_texture = texture_for(c, g.emissiveTexture.index, true, at + " emissiveTexture");
-    if (m.emission_texture >= 0 && !m.emits()) m.emission_texture = -1;  // a texture times black
+    if (!m.emits()) emissive.texture = -1;  // a texture times black
+    bool more_than_two = false;
+    c.material_texcoords[index] = assign_uv_sets({&base, &mr, &normal, &emissive, &transmission}, more_than_two);
+    if (more_than_two) {
+      warn_once("gltf-texcoord", fmt::format("{}: {} reads more than two uv sets; lancer keeps the two lowest "
+                                             "(the others read the first)", c.file, at));
+    }
+    m.albedo_texture = texture_for(c, base.texture, true, at + " baseColorTexture");
+    m.albedo_uv = base.mapping;
+    m.metallic = float(pbr.metallicFactor);
+    m.roughness = float(pbr.roughnessFactor);
+    m.metallic_roughness_texture = texture_for(c, mr.texture, false, at + " metallicRoughnessTexture");
+    m.metallic_roughness_uv = mr.mapping;
+    m.normal_texture = texture_for(c, normal.texture, false, at + " normalTexture");
+    m.normal_uv = normal.mapping;
+    m.normal_scale = float(g.normalTexture.scale);
+    m.emission_texture = texture_for(c, emissive.texture, true, at + " emissiveTexture");
+    m.emission_uv = emissive.mapping;
+    m.transmission_texture = texture_for(c, transmission.texture, false, at + " transmissionTexture");
+    m.transmission_uv = transmission.mapping;
     if (g.alphaMode == "MASK") m.alpha_mode = AlphaMode::Mask;
     else if (g.alphaMode == "BLEND") m.alpha_mode = AlphaMode::Blend;
     m.alpha_cutoff = float(g.alphaCutoff);
     m.back_face = g.doubleSided ? BackFace::Shade : BackFace::Cull;
-    if (m.alpha_mode != AlphaMode::Opaque && m.alpha >= 1.0f && m.albedo_texture < 0) m.alpha_mode = AlphaMode::Opaque;
 
     if (const tinygltf::Value* e = ext(g.extensions, "KHR_materials_emissive_strength")) {
       m.emission *= float(ext_number(*e, "emissiveStrength", 1.0));
@@ -133,12 +140,7 @@ uint32_t material_for(Context& c, int index) {
         warn_once("gltf-specular-texture", fmt::format("{}: KHR_materials_specular textures are not supported (factors used)", c.file));
       }
     }
-    if (const tinygltf::Value* e = ext(g.extensions, "KHR_materials_transmission")) {
-      m.transmission = float(ext_number(*e, "transmissionFactor", 0.0));
-      if (ext_texture_index(*e, "transmissionTexture") >= 0) {
-        warn_once("gltf-transmission-texture", fmt::format("{}: transmissionTexture is not supported (transmissionFactor used)", c.file));
-      }
-    }
+    if (tx) m.transmission = float(ext_number(*tx, "transmissionFactor", 0.0));
     if (const tinygltf::Value* e = ext(g.extensions, "KHR_materials_volume")) {
       m.thin_walled = !(ext_number(*e, "thicknessFactor", 0.0) > 0.0);
       const double distance = ext_number(*e, "attenuationDistance", std::numeric_limits<double>::infinity());
@@ -151,7 +153,6 @@ uint32_t material_for(Context& c, int index) {
         for (int i = 0; i < 3; ++i) m.sigma_a[i] = float(-std::log(std::max(double(color[i]), 1e-12)) / distance);
       }
     }
-    if (g.normalTexture.index >= 0) warn_texcoord(c, g.normalTexture.texCoord, at + " normalTexture");
   } else {
     m.name = "gltf default material";
     m.albedo = Rgb(1.0f);
