@@ -1,5 +1,5 @@
 // KHR_mesh_quantization: every attribute type the extension allows (integer and normalised
-// positions, normals, tangents, texture coordinates), dequantised by the node
+// positions, normals, tangents, texture coordinates, morph deltas), dequantised by the node
 // transform and KHR_texture_transform as the extension intends. Expected values are the
 // quad's float description; the image test renders the quantised and the float files.
 #include "support/gltf_render.h"
@@ -77,7 +77,7 @@ TEST(GltfQuantization, EveryPositionTypeDequantisedByTheNodeTransform) {
   }
 }
 
-TEST(GltfQuantization, NormalsTangentsAndTexcoords) {
+TEST(GltfQuantization, NormalsTangentsTexcoordsAndMorphDeltas) {
   const std::string dir = test::temp_dir("gltf-quant-attr");
   // normals: byte / short normalised (the -128 / -32768 ends clamp to -1)
   for (const Encoding& e : {byte_n, short_n}) {
@@ -120,6 +120,21 @@ TEST(GltfQuantization, NormalsTangentsAndTexcoords) {
     const Vec2 uv = mat.albedo_uv.apply(s.meshes[0].uvs[2]);
     EXPECT_NEAR(uv.x, 1.0, 1e-6);
     EXPECT_NEAR(uv.y, 1.0, 1e-6);
+  }
+  // morph deltas: byte / short, normalised or not (POSITION), normalised (NORMAL)
+  for (const Encoding& e : {byte_i, byte_n, short_i, short_n}) {
+    SCOPED_TRACE(testing::Message() << "target componentType " << e.type << (e.normalized ? " normalized" : ""));
+    GltfFixture f;
+    require_quantization(f);
+    json node = quantised_quad_node(f, short_i, -1);
+    const int d = e.normalized ? int(e.max) : 50;  // a delta of +1.0 (normalised) or +50 (integer) in z
+    const int dz = f.integers({0, 0, d, 0, 0, d, 0, 0, d, 0, 0, d}, e.type, "VEC3", e.normalized);
+    f.j["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", dz}}};
+    f.j["meshes"][0]["weights"] = {0.5};
+    f.root(node);
+    const Scene s = test::load_fixture(f, dir, "morph");
+    const float expected = 0.5f * (e.normalized ? 1.0f : 50.0f);
+    EXPECT_FLOAT_EQ(s.meshes[0].positions[1].z, expected);  // object space, before the dequantising scale
   }
 }
 

@@ -56,6 +56,8 @@ std::vector<double> sample(const Track& tr, double t, bool rotation) {
 
 }  // namespace
 
+std::vector<double> sample_track(const Track& track, double time) { return sample(track, time, false); }
+
 std::map<int, NodeAnimation> read_animations(const tinygltf::Model& model, const std::string& file) {
   std::map<int, NodeAnimation> out;
   for (size_t ai = 0; ai < model.animations.size(); ++ai) {
@@ -63,8 +65,8 @@ std::map<int, NodeAnimation> read_animations(const tinygltf::Model& model, const
     for (size_t ci = 0; ci < a.channels.size(); ++ci) {
       const tinygltf::AnimationChannel& ch = a.channels[ci];
       const std::string at = fmt::format("{}: animations[{}].channels[{}]", file, ai, ci);
-      if (ch.target_path == "weights") {
-        warn_once("gltf-morph", fmt::format("{}: morph-target weight animations are not supported (ignored)", file));
+      if (ch.target_path != "translation" && ch.target_path != "rotation" && ch.target_path != "scale" && ch.target_path != "weights") {
+        warn_once("gltf-anim-path", fmt::format("{}: animation path \"{}\" is not supported (ignored)", file, ch.target_path));
         continue;
       }
       if (ch.target_node < 0 || size_t(ch.target_node) >= model.nodes.size()) throw SceneError(at + ": target node does not exist");
@@ -73,8 +75,19 @@ std::map<int, NodeAnimation> read_animations(const tinygltf::Model& model, const
       Track tr;
       tr.interpolation = s.interpolation.empty() ? "LINEAR" : s.interpolation;
       tr.components = ch.target_path == "rotation" ? 4 : 3;
+      const bool weights = ch.target_path == "weights";
+      if (weights) {
+        // one weight per morph target of the node's mesh, every key's weights in a row of SCALARs
+        const int mesh = model.nodes[size_t(ch.target_node)].mesh;
+        tr.components = mesh >= 0 && size_t(mesh) < model.meshes.size() && !model.meshes[size_t(mesh)].primitives.empty()
+                            ? int(model.meshes[size_t(mesh)].primitives[0].targets.size()) : 0;
+        if (tr.components == 0) {
+          warn_once("gltf-anim-weights", fmt::format("{}: a weights animation targets a node without morph targets (ignored)", file));
+          continue;
+        }
+      }
       tr.times = read_floats(model, s.input, 1, file);
-      tr.values = read_floats(model, s.output, tr.components, file);
+      tr.values = read_floats(model, s.output, weights ? 1 : tr.components, file);
       const size_t per_key = size_t(tr.components) * (tr.interpolation == "CUBICSPLINE" ? 3 : 1);
       if (tr.times.empty() || tr.values.size() != tr.times.size() * per_key) {
         throw SceneError(fmt::format("{}: {} keys but {} output values", at, tr.times.size(), tr.values.size() / size_t(tr.components)));
@@ -84,6 +97,7 @@ std::map<int, NodeAnimation> read_animations(const tinygltf::Model& model, const
       if (ch.target_path == "translation") na.translation = tr;
       else if (ch.target_path == "rotation") na.rotation = tr;
       else if (ch.target_path == "scale") na.scale = tr;
+      else na.weights = tr;
     }
   }
   return out;

@@ -1,5 +1,5 @@
-// Private to src/io/gltf: node animations (translation, rotation, scale channels; LINEAR, STEP
-// and CUBICSPLINE samplers) evaluated at a time, for motion blur over the shutter.
+// Private to src/io/gltf: node animations (translation, rotation, scale and morph-weight
+// channels; LINEAR, STEP and CUBICSPLINE samplers) evaluated at a time, for motion blur over the shutter.
 #pragma once
 
 #include "lancer/core/math.h"
@@ -21,10 +21,15 @@ struct Track {
 
 struct NodeAnimation {
   Track translation, rotation, scale;
+  Track weights;  // morph target weights of the node's mesh (components = its target count)
+  bool moves_node() const { return !translation.times.empty() || !rotation.times.empty() || !scale.times.empty(); }
 };
 
 /// Every animation's channels by target node (a later animation's channel replaces an earlier one).
 std::map<int, NodeAnimation> read_animations(const tinygltf::Model& model, const std::string& file);
+
+/// A track's value at `time` (seconds), clamped to its first and last keys.
+std::vector<double> sample_track(const Track& track, double time);
 
 /// The node's local transform at `time` (seconds), animated paths replacing its static TRS.
 DMat4 animated_local(const tinygltf::Node& node, const NodeAnimation& anim, double time);

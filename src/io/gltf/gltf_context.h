@@ -30,7 +30,13 @@ struct Context {
   int camera_aspect_width = 0, camera_aspect_height = 0;  // image size suggested by the camera
   std::map<int, NodeAnimation> animations;                 // by node
   std::vector<double> times;                              // sample times (one when nothing moves)
+  DMat4 world_from_file{1.0};
+  std::vector<int> parents;                               // by node: its parent, -1 for roots
+  std::map<int, std::vector<DMat4>> world_poses;          // by node: world transform at each sample time
 };
+
+/// World transforms of a node at every sample time; the first is the shutter-open pose.
+using Poses = std::vector<DMat4>;
 
 /// "file: materials[2] "Glass"" style location of a glTF element.
 std::string where(const Context& c, const char* array, int index, const std::string& name);
@@ -41,8 +47,18 @@ uint32_t material_for(Context& c, int gltf_material);
 /// The scene texture for a glTF textureInfo index, decoded as sRGB or linear; -1 when none.
 int32_t texture_for(Context& c, int gltf_texture, bool srgb, const std::string& used_by);
 
-/// The scene mesh of a glTF primitive (shared by its nodes).
+/// The node's local transform at sample time k (its animation, else its matrix or TRS).
+DMat4 local_at(const Context& c, int node, size_t k);
+
+/// The node's world poses, found through its parents (any node, in the scene or not); memoised.
+const Poses& world_poses(Context& c, int node);
+
+/// The scene mesh of a glTF primitive that is neither skinned nor morphed (shared by its nodes).
 uint32_t primitive_mesh(Context& c, int mesh, int primitive);
+
+/// The scene mesh of a skinned and/or morphed primitive on one node: its vertices at every
+/// sample time (motion_positions when they move); skinned vertices are in world space.
+uint32_t deformed_mesh(Context& c, int node, int mesh, int primitive);
 
 /// A number from an extension object (JSON integers included), or fallback when absent.
 double ext_number(const tinygltf::Value& obj, const char* key, double fallback);

@@ -9,7 +9,6 @@
 #include "lancer/core/log.h"
 
 #include <fmt/format.h>
-#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtx/matrix_decompose.hpp>
@@ -65,21 +64,7 @@ tinygltf::Model read_model(const std::string& path, const GltfOptions& options, 
   return model;
 }
 
-DMat4 node_transform(const tinygltf::Node& n) {
-  if (n.matrix.size() == 16) {
-    DMat4 m;
-    for (int i = 0; i < 16; ++i) m[i / 4][i % 4] = n.matrix[size_t(i)];  // glTF is column-major too
-    return m;
-  }
-  DMat4 m(1.0);
-  if (n.translation.size() == 3) m = glm::translate(m, DVec3(n.translation[0], n.translation[1], n.translation[2]));
-  if (n.rotation.size() == 4) m *= glm::mat4_cast(glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]));
-  if (n.scale.size() == 3) m = glm::scale(m, DVec3(n.scale[0], n.scale[1], n.scale[2]));
-  return m;
-}
-
-/// World transforms of a node at every sample time; the first is the shutter-open pose.
-using Poses = std::vector<DMat4>;
+using gltf::Poses;
 
 std::vector<TransformKey> keys_of(const Context& c, const Poses& world) {
   std::vector<TransformKey> keys;
@@ -102,11 +87,8 @@ void visit(Context& c, int node_index, const Poses& parent, std::vector<int>& pa
     throw SceneError(fmt::format("{}: the node hierarchy has a cycle", gltf::where(c, "nodes", node_index, c.model.nodes[size_t(node_index)].name)));
   }
   const tinygltf::Node& node = c.model.nodes[size_t(node_index)];
-  const auto anim = c.animations.find(node_index);
   Poses world(parent.size());
-  for (size_t k = 0; k < parent.size(); ++k) {
-    world[k] = parent[k] * (anim == c.animations.end() ? node_transform(node) : gltf::animated_local(node, anim->second, c.times[k]));
-  }
+  for (size_t k = 0; k < parent.size(); ++k) world[k] = parent[k] * gltf::local_at(c, node_index, k);
   const bool moving = std::any_of(world.begin(), world.end(), [&](const DMat4& w) { return w != world[0]; });
   const DMat4& m = world[0];
   for (int i = 0; i < 16; ++i) {
@@ -126,9 +108,16 @@ void visit(Context& c, int node_index, const Poses& parent, std::vector<int>& pa
       Shape s;
       s.name = node.name.empty() ? gm.name : node.name;
       s.material = gltf::material_for(c, gm.primitives[pi].material);
-      s.geometry = gltf::primitive_mesh(c, node.mesh, int(pi));
-      s.world_from_object = m;
-      if (moving) s.motion = keys_of(c, world);
+      const bool skinned = node.skin >= 0, morphed = !gm.primitives[pi].targets.empty();
+      if (skinned || morphed) {
+        // one mesh for this node: its weights and joints are its own
+        s.geometry = gltf::deformed_mesh(c, node_index, node.mesh, int(pi));
+      } else {
+        s.geometry = gltf::primitive_mesh(c, node.mesh, int(pi));
+      }
+      // a skinned mesh is placed by its joints alone (spec 3.7.3: the node's transform is ignored)
+      s.world_from_object = skinned ? DMat4(1.0) : m;
+      if (moving && !skinned) s.motion = keys_of(c, world);
       c.scene.shapes.push_back(s);
     }
   }
@@ -183,6 +172,11 @@ void read_nodes(Context& c, const DMat4& world_from_file) {
       if (!child[i]) roots.push_back(int(i));
   }
   c.animations = gltf::read_animations(c.model, c.file);
+  c.world_from_file = world_from_file;
+  c.parents.assign(c.model.nodes.size(), -1);
+  for (size_t i = 0; i < c.model.nodes.size(); ++i)
+    for (int k : c.model.nodes[i].children)
+      if (k >= 0 && size_t(k) < c.parents.size() && c.parents[size_t(k)] < 0) c.parents[size_t(k)] = int(i);
   c.times = {c.options.shutter_open};
   if (c.options.shutter_close > c.options.shutter_open && !c.animations.empty()) {
     c.times.clear();
