@@ -1,6 +1,7 @@
 // Optional tier (CTest label gltf-assets): every Khronos sample model under ../shared/gltf-assets
-// loads, renders at 128x128 without NaN/Inf and is not all black. Writes a Markdown report of
-// load and render times to the build folder. Skips when the folder is absent.
+// loads, renders at 128x128 without NaN/Inf and is not all black; animated ones (nodes, skins,
+// morph weights) also render without NaN/Inf over a one-second shutter. Writes a Markdown report
+// of load and render times to the build folder. Skips when the folder is absent.
 #include "lancer/core/log.h"
 #include "lancer/io/scene_loader.h"
 #include "lancer/render/renderer.h"
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 namespace lancer {
 namespace {
@@ -25,6 +27,13 @@ std::vector<fs::path> models(const fs::path& root) {
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+/// Whether the file's JSON (a .gltf, or a .glb's JSON chunk) has an "animations" array.
+bool has_animations(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return bytes.find("\"animations\"") != std::string::npos;
 }
 
 TEST(GltfAssets, EveryModelLoadsAndRendersPlausibly) {
@@ -53,6 +62,16 @@ TEST(GltfAssets, EveryModelLoadsAndRendersPlausibly) {
     }
     EXPECT_TRUE(finite);
     EXPECT_GT(max_pixel, 0.01f) << "all black";
+    // animated models: again with motion blur over [0, 1] s (node, joint and weight animations)
+    if (has_animations(file)) {
+      GltfOptions shutter;
+      shutter.shutter_close = 1.0;
+      Scene moving = load_scene(file.string(), shutter);
+      moving.render.width = moving.render.height = 64;
+      moving.render.spp = 4;
+      moving.commit();
+      EXPECT_EQ(render_image(moving, {}).counts.nonfinite_samples, 0u) << "with motion blur";
+    }
     report += fmt::format("| {} | {} | {:.3f} | {:.3f} | {:.1f} | {:.3f} |\n", fs::relative(file, root).string(),
                           scene.summary().triangles, load, out.seconds, double(out.counts.total()) * 1e-6 / out.seconds, max_pixel);
   }
