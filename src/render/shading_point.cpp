@@ -3,9 +3,9 @@
 
 namespace lancer {
 
-void apply_normal_map(const Texture& map, float scale, SurfaceInteraction& si) {
+void apply_normal_map(const Texture& map, const Vec2& uv, float scale, SurfaceInteraction& si) {
   if (si.tangent.w == 0.0f) return;
-  const Vec4 texel = eval_texture(map, si.uv);
+  const Vec4 texel = eval_texture(map, uv);
   Vec3 tn(2.0f * texel.x - 1.0f, 2.0f * texel.y - 1.0f, 2.0f * texel.z - 1.0f);
   tn.x *= scale;
   tn.y *= scale;
@@ -28,7 +28,7 @@ ShadingPoint make_shading_point(const SurfaceInteraction& si, const Vec3& wo, co
   ShadingPoint sp;
   sp.si = si;
   sp.wo = wo;
-  if (m.normal_texture >= 0) apply_normal_map(textures[size_t(m.normal_texture)], m.normal_scale, sp.si);
+  if (m.normal_texture >= 0) apply_normal_map(textures[size_t(m.normal_texture)], si.uv_of(m.normal_uv), m.normal_scale, sp.si);
   sp.front = glm::dot(si.ng, wo) > 0.0f;
   sp.ng = sp.front ? sp.si.ng : -sp.si.ng;
   sp.ns = sp.front ? sp.si.ns : -sp.si.ns;

@@ -14,15 +14,16 @@ Vec4 texel(const std::vector<Texture>& textures, int32_t index, const Vec2& uv) 
 
 GltfPbrBsdf gltf_bsdf(const Material& m, const ShadingPoint& sp, const std::vector<Texture>& textures, float eta) {
   GltfPbrBsdf b;
-  const Vec2 uv = sp.si.uv;
-  b.base_color = m.albedo * Rgb(texel(textures, m.albedo_texture, uv));
-  const Vec4 mr = texel(textures, m.metallic_roughness_texture, uv);
+  const SurfaceInteraction& si = sp.si;
+  // each texture at its slot's uv (set and KHR_texture_transform); COLOR_0 into the base colour
+  b.base_color = m.albedo * Rgb(si.color) * Rgb(texel(textures, m.albedo_texture, si.uv_of(m.albedo_uv)));
+  const Vec4 mr = texel(textures, m.metallic_roughness_texture, si.uv_of(m.metallic_roughness_uv));
   b.metallic = std::clamp(m.metallic * mr.b, 0.0f, 1.0f);
   b.alpha = ggx_alpha(std::clamp(m.roughness * mr.g, 0.0f, 1.0f));
   const float r = (m.ior - 1.0f) / (m.ior + 1.0f);
   b.dielectric_f0 = glm::min(Rgb(r * r) * m.specular_color, Rgb(1.0f));
   b.specular = m.specular_factor;
-  b.transmission = std::clamp(m.transmission, 0.0f, 1.0f);
+  b.transmission = std::clamp(m.transmission * texel(textures, m.transmission_texture, si.uv_of(m.transmission_uv)).r, 0.0f, 1.0f);
   if (b.transmission > 0.0f) {
     // the transmitted share is a dielectric interface: exact Fresnel for its reflection, the
     // metal part added at the macro normal
@@ -46,7 +47,7 @@ Bsdf make_bsdf(const Material& m, const ShadingPoint& sp, const std::vector<Text
   switch (m.kind) {
     case MaterialKind::Diffuse: {
       DiffuseBsdf b;
-      b.albedo = m.albedo * Rgb(texel(textures, m.albedo_texture, sp.si.uv));
+      b.albedo = m.albedo * Rgb(sp.si.color) * Rgb(texel(textures, m.albedo_texture, sp.si.uv_of(m.albedo_uv)));
       b.highlight = m.specular;
       b.exponent = m.exponent;
       return b;

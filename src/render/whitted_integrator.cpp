@@ -146,7 +146,7 @@ void WhittedIntegrator::shade(const PendingRay& pr, const ShadingPoint& sp, cons
     return;
   }
   if (sp.front || m.back_face == BackFace::Shade) {
-    Rgb emission = emitted_radiance(m.emission, m.emission_texture, m_scene.textures, sp.si.uv);
+    Rgb emission = emitted_radiance(m.emission, m.emission_texture, m_scene.textures, sp.si.uv_of(m.emission_uv));
     if (m.emits()) emission *= light_mis_weight(pr, m_scene.light_of_object(sp.si.object), &sp.si);
 
     radiance += pr.weight * (emission + m.ambient);

@@ -46,6 +46,8 @@ CompiledMesh object_space_mesh(const TriangleMesh& mesh, bool vertex_motion) {
   out.motion_steps = padded_steps(mesh, vertex_motion, nullptr);
   out.normals = mesh.normals;
   out.uvs = mesh.uvs;
+  out.uvs1 = mesh.uvs1;
+  out.colors = mesh.colors;
   out.tangents = mesh.tangents;
   out.indices = mesh.indices;
   return out;
@@ -67,6 +69,8 @@ CompiledMesh baked_mesh(const TriangleMesh& mesh, const DMat4& m, bool vertex_mo
     out.normals.emplace_back(len > 0.0 ? Vec3(tn / len) : Vec3(0.0f));
   }
   out.uvs = mesh.uvs;
+  out.uvs1 = mesh.uvs1;
+  out.colors = mesh.colors;
   const glm::dmat3 lin(m);
   // a mirroring transform flips the bitangent sign: B' = M B = sign(det M) w cross(N', T')
   const float handedness = glm::determinant(lin) < 0.0 ? -1.0f : 1.0f;
@@ -128,10 +132,16 @@ bool accept_hit(const void* user, uint32_t prim, float u, float v, const Vec3& d
     if (glm::dot(dir, front) > 0.0f) return false;
   }
   if (!f.alpha) return true;
+  // the base colour slot's uvs (set and transform), and the vertex colour's alpha
   float alpha = f.material->alpha;
-  if (f.texture && !f.mesh->uvs.empty()) {
-    const Vec2 uv = (1.0f - u - v) * f.mesh->uvs[idx[0]] + u * f.mesh->uvs[idx[1]] + v * f.mesh->uvs[idx[2]];
-    alpha *= eval_texture(*f.texture, uv).a;
+  const UvMapping& map = f.material->albedo_uv;
+  const std::vector<Vec2>& uvs = map.set == 1 ? f.mesh->uvs1 : f.mesh->uvs;
+  if (f.texture && !uvs.empty()) {
+    const Vec2 uv = (1.0f - u - v) * uvs[idx[0]] + u * uvs[idx[1]] + v * uvs[idx[2]];
+    alpha *= eval_texture(*f.texture, map.apply(uv)).a;
+  }
+  if (!f.mesh->colors.empty()) {
+    alpha *= (1.0f - u - v) * f.mesh->colors[idx[0]].a + u * f.mesh->colors[idx[1]].a + v * f.mesh->colors[idx[2]].a;
   }
   if (f.material->alpha_mode == AlphaMode::Mask) return alpha >= f.material->alpha_cutoff;
   return unit_float(ray_hash) < alpha;
@@ -267,7 +277,7 @@ void Scene::commit(const AccelOptions& options) {
     object.material = shape.material;
     const Material& mat = materials[shape.material];
     object.needs_uv = mat.albedo_texture >= 0 || mat.metallic_roughness_texture >= 0 || mat.normal_texture >= 0 ||
-                      mat.emission_texture >= 0;
+                      mat.emission_texture >= 0 || mat.transmission_texture >= 0;
     const DMat4 m = render_from_world * shape.world_at(render.shutter_open);
     const bool moving = shutter && shape.motion.size() >= 2;
     c->motion |= moving;

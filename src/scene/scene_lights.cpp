@@ -33,7 +33,10 @@ DVec3 front_normal(const DVec3& geometric, const TriangleMesh& mesh, const glm::
   return glm::dot(ns, geometric) < 0.0 ? -geometric : geometric;
 }
 
-RenderLight mesh_light(const TriangleMesh& mesh, const DMat4& m, const AreaEmission& emission) {
+RenderLight mesh_light(const TriangleMesh& mesh, const DMat4& m, const AreaEmission& emission, const UvMapping& map) {
+  // the emission slot's uvs (an affine transform commutes with the barycentric blend)
+  const std::vector<Vec2>& set = map.set == 1 ? mesh.uvs1 : mesh.uvs;
+  auto uv = [&](uint32_t i) { return map.apply(set[i]); };
   const bool mirrored = glm::determinant(glm::dmat3(m)) < 0.0;
   const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(m)));
   std::vector<DVec3> p;
@@ -48,7 +51,7 @@ RenderLight mesh_light(const TriangleMesh& mesh, const DMat4& m, const AreaEmiss
     r.corner = Vec3(p[0]);
     r.edge_u = Vec3(r.swapped ? ev : eu);
     r.edge_v = Vec3(r.swapped ? eu : ev);
-    for (size_t i = 0; i < 4 && mesh.uvs.size() == 4; ++i) r.uv[i] = mesh.uvs[i];
+    for (size_t i = 0; i < 4 && set.size() == 4; ++i) r.uv[i] = uv(uint32_t(i));
     prepare(r);
     return r;
   }
@@ -61,7 +64,7 @@ RenderLight mesh_light(const TriangleMesh& mesh, const DMat4& m, const AreaEmiss
     const DVec3 g = glm::cross(p[b] - p[a], p[c] - p[a]);
     const double len = glm::length(g);
     if (len > 0.0) tri.n = Vec3(front_normal(g / len, mesh, normal_matrix, a, b, c));
-    if (!mesh.uvs.empty()) tri.uv0 = mesh.uvs[a], tri.uv1 = mesh.uvs[b], tri.uv2 = mesh.uvs[c];
+    if (!set.empty()) tri.uv0 = uv(a), tri.uv1 = uv(b), tri.uv2 = uv(c);
     t.triangles.push_back(tri);  // zero-area ones too: triangle i = primitive i (never picked)
   }
   prepare(t);
@@ -113,7 +116,7 @@ void Scene::build_lights(Compiled& c) const {
       prepare(d);
       light = d;
     } else {
-      light = mesh_light(meshes[shape.geometry], render_from_world * shape.world_at(render.shutter_open), e);
+      light = mesh_light(meshes[shape.geometry], render_from_world * shape.world_at(render.shutter_open), e, mat.emission_uv);
     }
     if (!(power(light) > 0.0f) || !std::isfinite(power(light))) {
       warn_once("emitter-no-power:" + name, fmt::format("{}: emissive, but it has no area or no power: it is not sampled as a light", name));

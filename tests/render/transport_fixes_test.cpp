@@ -202,7 +202,8 @@ int add_texture(GltfFixture& f, const std::vector<unsigned char>& rgba, int w, i
 }
 
 void add_point_light(GltfFixture& f, const Vec3& at, float intensity, float range = 0.0f) {
-  json l = {{"type", "point"}, {"intensity", intensity}};
+  // intensity in lancer's radiometric units; glTF's candela are 683 times that (docs/gltf.md)
+  json l = {{"type", "point"}, {"intensity", intensity * 683.0f}};
   if (range > 0.0f) l["range"] = range;
   f.j["extensions"]["KHR_lights_punctual"]["lights"].push_back(l);
   const int index = int(f.j["extensions"]["KHR_lights_punctual"]["lights"].size() - 1);

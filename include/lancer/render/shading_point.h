@@ -29,8 +29,9 @@ struct ShadingPoint {
 ShadingPoint make_shading_point(const SurfaceInteraction& si, const Vec3& wo, const Material& m,
                                 const std::vector<Texture>& textures, bool terminator_fix = true);
 
-/// Replaces si.ns by the normal map's normal in the (tangent, bitangent, ns) frame (glTF: +Y up
-/// in the texture, scale on x and y); no change without a tangent. The result stays on ng's side.
-void apply_normal_map(const Texture& map, float scale, SurfaceInteraction& si);
+/// Replaces si.ns by the normal map's normal (read at uv, the normal slot's uv) in the (tangent,
+/// bitangent, ns) frame (glTF: +Y up in the texture, scale on x and y); no change without a
+/// tangent. The result stays on ng's side.
+void apply_normal_map(const Texture& map, const Vec2& uv, float scale, SurfaceInteraction& si);
 
 }  // namespace lancer
