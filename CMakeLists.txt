@@ -40,7 +40,7 @@ configure_file(src/io/default_scene.cpp.in ${CMAKE_BINARY_DIR}/generated/default
 configure_file(src/core/version.cpp.in ${CMAKE_BINARY_DIR}/generated/version.cpp @ONLY)
 
 file(GLOB_RECURSE LANCER_CORE_SOURCES CONFIGURE_DEPENDS
-  src/core/*.cpp src/scene/*.cpp src/light/*.cpp src/bsdf/*.cpp src/accel/*.cpp src/render/*.cpp src/io/*.cpp src/io/gltf/*.cpp src/compare/*.cpp)
+  src/core/*.cpp src/texture/*.cpp src/scene/*.cpp src/light/*.cpp src/bsdf/*.cpp src/accel/*.cpp src/render/*.cpp src/io/*.cpp src/io/gltf/*.cpp src/compare/*.cpp)
 add_library(lancer_core STATIC ${LANCER_CORE_SOURCES}
   ${CMAKE_BINARY_DIR}/generated/default_scene.cpp
   ${CMAKE_BINARY_DIR}/generated/version.cpp)

@@ -80,3 +80,10 @@ gtest_discover_tests(lancer_stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABE
 # A real single-node Slurm: job array of tiles + dependent merge (label farm; skips without Slurm).
 add_test(NAME farm.slurm_tiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_test.sh $<TARGET_FILE:lancer> ${CMAKE_SOURCE_DIR})
 set_tests_properties(farm.slurm_tiles PROPERTIES LABELS farm SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+
+# The include graph between source folders follows docs/architecture.md (a lint: fails on any include
+# against the layering).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME architecture.layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-layers ${CMAKE_SOURCE_DIR})
+endif()

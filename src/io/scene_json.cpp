@@ -7,8 +7,6 @@
 #include "lancer/io/asset_path.h"
 #include "lancer/io/environment_loader.h"
 #include "lancer/io/obj_reader.h"
-#include "lancer/render/filter.h"
-#include "lancer/render/sampler.h"
 
 #include <fmt/format.h>
 

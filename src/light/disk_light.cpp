@@ -2,7 +2,7 @@
 #include "lancer/light/disk_light.h"
 
 #include "lancer/core/float_bits.h"
-#include "lancer/scene/shape.h"
+#include "lancer/texture/shape_uv.h"
 #include "light/area_sampling.h"
 
 namespace lancer {

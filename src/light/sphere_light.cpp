@@ -4,7 +4,7 @@
 
 #include "lancer/core/float_bits.h"
 #include "lancer/light/spherical_sampling.h"
-#include "lancer/scene/shape.h"
+#include "lancer/texture/shape_uv.h"
 #include "light/area_sampling.h"
 
 #include <algorithm>

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "lancer/core/color.h"
-#include "lancer/scene/texture.h"
+#include "lancer/texture/texture.h"
 
 #include <cstdint>
 #include <vector>

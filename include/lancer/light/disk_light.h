@@ -3,7 +3,7 @@
 
 #include "lancer/light/area_emission.h"
 #include "lancer/light/light_sample.h"
-#include "lancer/scene/render_settings.h"
+#include "lancer/light/light_sampling.h"
 
 namespace lancer {
 

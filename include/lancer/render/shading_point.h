@@ -5,7 +5,7 @@
 #include "lancer/core/frame.h"
 #include "lancer/scene/interaction.h"
 #include "lancer/scene/material.h"
-#include "lancer/scene/texture.h"
+#include "lancer/texture/texture.h"
 
 #include <vector>
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "lancer/core/color.h"
+#include "lancer/light/light_sampling.h"
 
 #include <cstdint>
 #include <string>
@@ -24,13 +25,6 @@ enum class FilterKind : uint8_t { Box, Tent, Gaussian, Mitchell };
 /// Parses "box" / "tent" / "gaussian" / "mitchell"; false otherwise.
 bool parse_filter_kind(const std::string& name, FilterKind& kind);
 const char* filter_name(FilterKind kind);
-
-/// How a point on an area light is chosen: uniformly by area, or uniformly in the solid angle
-/// the light subtends (spherical rectangles, spherical triangles, the cone of a sphere; disks
-/// always use area sampling).
-enum class LightSampling : uint8_t { Area, SolidAngle };
-bool parse_light_sampling(const std::string& name, LightSampling& s);
-const char* light_sampling_name(LightSampling s);
 
 struct RenderSettings {
   int width = 512;

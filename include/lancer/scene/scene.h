@@ -13,7 +13,7 @@
 #include "lancer/scene/mesh.h"
 #include "lancer/scene/render_settings.h"
 #include "lancer/scene/shape.h"
-#include "lancer/scene/texture.h"
+#include "lancer/texture/texture.h"
 
 #include <limits>
 #include <memory>
@@ -93,6 +93,7 @@ class Scene {
 
  private:
   struct Compiled;
+  friend class GeometryCompiler;
   void build_lights(Compiled& c) const;
   void find_camera_media();
   std::unique_ptr<Compiled> m_compiled;

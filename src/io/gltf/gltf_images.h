@@ -1,7 +1,7 @@
 // Private to src/io/gltf: glTF images kept encoded by tinygltf, then decoded with OpenImageIO.
 #pragma once
 
-#include "lancer/scene/texture.h"
+#include "lancer/texture/texture.h"
 
 #include <tiny_gltf.h>
 

@@ -1,5 +1,5 @@
 // Texture lookups: checker parity, or bilinear image filtering with per-axis wrap modes.
-#include "lancer/scene/texture.h"
+#include "lancer/texture/texture.h"
 
 #include <algorithm>
 #include <cmath>
