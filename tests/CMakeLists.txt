@@ -3,7 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB_RECURSE LANCER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-list(FILTER LANCER_TEST_SOURCES EXCLUDE REGEX "/(assets|stability)/")
+list(FILTER LANCER_TEST_SOURCES EXCLUDE REGEX "/(assets|stability|oiio)/")
 list(APPEND LANCER_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/support/test_scenes.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/gltf_fixture.cpp)
 add_executable(lancer_tests ${LANCER_TEST_SOURCES})
 target_link_libraries(lancer_tests PRIVATE lancer_core GTest::gtest_main nlohmann_json::nlohmann_json)
@@ -59,6 +59,14 @@ foreach(scene IN LISTS LANCER_SCENES)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/regression/run_regression.cmake)
   set_tests_properties(regression.${name} PROPERTIES LABELS regression FIXTURES_REQUIRED regression_out)
 endforeach()
+
+# lancer's EXR and comparison code against OpenImageIO itself (the only test linking it).
+file(GLOB LANCER_OIIO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/oiio/*_test.cpp)
+add_executable(lancer_oiio_tests ${LANCER_OIIO_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_scenes.cpp)
+target_link_libraries(lancer_oiio_tests PRIVATE lancer_core GTest::gtest_main OpenImageIO::OpenImageIO)
+target_include_directories(lancer_oiio_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
+target_compile_definitions(lancer_oiio_tests PRIVATE LANCER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" LANCER_BINARY="$<TARGET_FILE:lancer>")
+gtest_discover_tests(lancer_oiio_tests DISCOVERY_TIMEOUT 60)
 
 # Optional tier: the Khronos sample models in ../shared/gltf-assets (skips when absent).
 add_executable(lancer_gltf_assets_tests assets/gltf_assets_test.cpp)

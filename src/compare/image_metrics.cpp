@@ -1,11 +1,11 @@
-// Image comparison figures; ImageBufAlgo::compare gives MAE, RMSE, PSNR, max error and the
-// failure count; relMSE and the NaN/Inf counts are computed here.
+// Image comparison figures: MAE, RMSE, max error and the failure count as OpenImageIO's
+// ImageBufAlgo::compare computes them, with relMSE in the same pass (oiio_compare.h); PSNR and
+// NaN/Inf counts.
 #include "lancer/compare/image_metrics.h"
 
+#include "compare/oiio_compare.h"
 #include "lancer/core/error.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -24,20 +24,6 @@ std::string join(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ",") + x;
   return s;
-}
-
-OIIO::ImageBuf to_buffer(const Image& img) {
-  OIIO::ImageSpec spec(img.width, img.height, img.channel_count(), OIIO::TypeDesc::FLOAT);
-  spec.channelnames = img.channels;
-  OIIO::ImageBuf buf(spec);
-  buf.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, img.pixels.data());
-  return buf;
-}
-
-size_t nonfinite_count(const Image& img, int c) {
-  size_t n = 0;
-  for (size_t p = c; p < img.pixels.size(); p += img.channels.size()) n += !std::isfinite(img.pixels[p]);
-  return n;
 }
 
 }  // namespace
@@ -97,18 +83,23 @@ CompareReport compare_images(const Image& test_in, const Image& reference_in, co
   report.fail_threshold = fail_threshold;
 
   // figures on finite values: NaN/Inf are counted, then read as 0
-  Image ta = test, tb = ref;
-  for (float& v : ta.pixels) v = std::isfinite(v) ? v : 0.0f;
-  for (float& v : tb.pixels) v = std::isfinite(v) ? v : 0.0f;
-  const OIIO::ImageBuf a = to_buffer(ta), b = to_buffer(tb);
-  const double pixels = double(test.width) * test.height;
   const int nc = int(channels.size());
+  std::vector<size_t> nonfinite_test(size_t(nc), 0), nonfinite_ref(size_t(nc), 0);
+  Image ta = test, tb = ref;
+  for (size_t i = 0; i < ta.pixels.size(); ++i) {
+    if (!std::isfinite(ta.pixels[i])) {
+      ++nonfinite_test[i % size_t(nc)];
+      ta.pixels[i] = 0.0f;
+    }
+    if (!std::isfinite(tb.pixels[i])) {
+      ++nonfinite_ref[i % size_t(nc)];
+      tb.pixels[i] = 0.0f;
+    }
+  }
+  const double pixels = double(test.width) * test.height;
+  const std::vector<CompareResults> results = compare_like_oiio(ta, tb, float(fail_threshold));
 
-  auto figures = [&](int c0, int c1, const std::string& name) {
-    OIIO::ROI roi = a.roi();
-    roi.chbegin = c0;
-    roi.chend = c1;
-    const auto r = OIIO::ImageBufAlgo::compare(a, b, float(fail_threshold), float(fail_threshold), roi);
+  auto figures = [&](const CompareResults& r, int c0, int c1, const std::string& name) {
     ErrorFigures f;
     f.channel = name;
     f.mae = r.meanerror;
@@ -120,22 +111,15 @@ CompareReport compare_images(const Image& test_in, const Image& reference_in, co
     f.max_channel = channels[size_t(std::clamp(r.maxc, 0, nc - 1))];
     f.over_threshold = size_t(r.nfail);
     f.over_percent = 100.0 * double(r.nfail) / pixels;
-    double rel = 0.0;
-    for (size_t p = 0; p < size_t(pixels); ++p) {
-      for (int c = c0; c < c1; ++c) {
-        const double x = ta.pixels[p * nc + c], y = tb.pixels[p * nc + c];
-        rel += (x - y) * (x - y) / (y * y + 0.01);
-      }
-    }
-    f.relmse = rel / (pixels * (c1 - c0));
+    f.relmse = r.relsum / (pixels * (c1 - c0));
     for (int c = c0; c < c1; ++c) {
-      f.nonfinite_test += nonfinite_count(test, c);
-      f.nonfinite_reference += nonfinite_count(ref, c);
+      f.nonfinite_test += nonfinite_test[size_t(c)];
+      f.nonfinite_reference += nonfinite_ref[size_t(c)];
     }
     return f;
   };
-  for (int c = 0; c < nc; ++c) report.channels.push_back(figures(c, c + 1, channels[size_t(c)]));
-  report.overall = figures(0, nc, "all");
+  for (int c = 0; c < nc; ++c) report.channels.push_back(figures(results[size_t(c)], c, c + 1, channels[size_t(c)]));
+  report.overall = figures(results[size_t(nc)], 0, nc, "all");
   return report;
 }
 
