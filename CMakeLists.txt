@@ -25,6 +25,7 @@ endif()
 
 find_package(embree 3.13 REQUIRED)
 find_package(TBB REQUIRED)
+find_package(OpenEXR 3 REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(glm REQUIRED)
@@ -47,12 +48,33 @@ add_library(lancer_core STATIC ${LANCER_CORE_SOURCES}
 target_include_directories(lancer_core PUBLIC include PRIVATE src)
 target_link_libraries(lancer_core
   PUBLIC glm::glm
-  PRIVATE embree TBB::tbb OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json fmt::fmt)
+  PRIVATE embree TBB::tbb OpenEXR::OpenEXR TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json fmt::fmt ${CMAKE_DL_LIBS})
+
+# OpenImageIO lives in a module that lancer loads (dlopen) only for the formats other than EXR:
+# linking it would cost every process 0.3-0.6 s of dynamic linking (docs/startup.md). It is
+# looked for next to the binary (build tree), then in LIBDIR/lancer relative to BINDIR (install).
+include(GNUInstallDirs)
+add_library(lancer_oiio MODULE src/modules/oiio/oiio_module.cpp)
+target_include_directories(lancer_oiio PRIVATE include src)
+target_link_libraries(lancer_oiio PRIVATE OpenImageIO::OpenImageIO)
+target_compile_definitions(lancer_oiio PRIVATE LANCER_VERSION="${PROJECT_VERSION}")
+set_target_properties(lancer_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+if(NOT LANCER_SANITIZE AND NOT LANCER_FUZZ)
+  target_link_options(lancer_oiio PRIVATE -Wl,--no-undefined)
+endif()
+file(RELATIVE_PATH LANCER_MODULE_RELATIVE_DIR /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR}/lancer)
+set_source_files_properties(src/io/image_module.cpp PROPERTIES COMPILE_DEFINITIONS
+  "LANCER_MODULE_RELATIVE_DIR=\"${LANCER_MODULE_RELATIVE_DIR}\";LANCER_BUILD_MODULE_DIR=\"${CMAKE_BINARY_DIR}\"")
+add_dependencies(lancer_core lancer_oiio)
 
 file(GLOB_RECURSE LANCER_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(lancer ${LANCER_APP_SOURCES})
 target_link_libraries(lancer PRIVATE lancer_core CLI11::CLI11 fmt::fmt TBB::tbb nlohmann_json::nlohmann_json)
 target_include_directories(lancer PRIVATE src)
+
+install(TARGETS lancer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS lancer_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lancer)
 
 # Procedural meshes for the sample scenes (dense OBJ files are generated, not committed).
 add_executable(lancer-mkmesh tools/mkmesh.cpp)

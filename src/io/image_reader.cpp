@@ -1,31 +1,31 @@
-// OpenImageIO input.
+// Image input: EXR through OpenEXR, every other format (and the few EXR files lancer's reader
+// leaves to it) through the OpenImageIO module.
 #include "lancer/io/image_reader.h"
 
+#include "io/exr/exr_io.h"
+#include "io/image_module.h"
 #include "lancer/core/error.h"
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 
 namespace lancer {
 
 Image read_image(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw UsageError(fmt::format("{}: cannot read image: {}", path, OIIO::geterror()));
-  const OIIO::ImageSpec& spec = in->spec();
-  Image img;
-  img.width = spec.width;
-  img.height = spec.height;
-  img.x = spec.x;
-  img.y = spec.y;
-  img.full_width = spec.full_width;
-  img.full_height = spec.full_height;
-  img.channels = spec.channelnames;
-  img.pixels.resize(size_t(img.width) * img.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data())) {
-    throw UsageError(fmt::format("{}: cannot read pixels: {}", path, in->geterror()));
+  if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+    std::fclose(f);
+  } else {
+    throw UsageError(fmt::format("{}: cannot read image: {}", path, std::strerror(errno)));
   }
-  for (const auto& p : spec.extra_attribs) img.metadata[p.name().string()] = p.get_string();
-  in->close();
+  if (exr::has_exr_magic(path)) {
+    if (std::optional<Image> img = exr::read_exr(path)) return std::move(*img);
+  }
+  Image img;
+  std::string error;
+  if (!image_module(path).read(path, img, error)) throw UsageError(fmt::format("{}: cannot read image: {}", path, error));
   return img;
 }
 

@@ -33,9 +33,9 @@ Scene plane_with_point_light(float albedo, float intensity, const DVec3& light, 
   return s;
 }
 
-RunResult run_lancer(const std::string& args) {
+RunResult run_lancer(const std::string& args, const std::string& env) {
   RunResult r;
-  const std::string cmd = std::string(LANCER_BINARY) + " " + args + " 2>&1";
+  const std::string cmd = (env.empty() ? "" : "env " + env + " ") + std::string(LANCER_BINARY) + " " + args + " 2>&1";
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return r;
   std::array<char, 4096> buf;

@@ -17,8 +17,9 @@ struct RunResult {
   std::string output;  // stdout and stderr together
 };
 
-/// Runs `lancer <args>` (args already shell-quoted where needed).
-RunResult run_lancer(const std::string& args);
+/// Runs `lancer <args>` (args already shell-quoted where needed), with environment assignments
+/// `env` ("NAME=value ...") when given.
+RunResult run_lancer(const std::string& args, const std::string& env = "");
 
 /// A fresh empty folder under the system temp dir.
 std::string temp_dir(const std::string& name);

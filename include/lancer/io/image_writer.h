@@ -1,4 +1,5 @@
-// Writes a film through OpenImageIO: EXR as linear float data, PNG/JPEG as display sRGB.
+// Writes images: EXR through OpenEXR (always linked), other formats through the OpenImageIO
+// module (loaded on first use); the channels, pixel type and encoding are chosen per file.
 #pragma once
 
 #include "lancer/core/image.h"
@@ -15,20 +16,43 @@ using ImageMetadata = std::vector<std::pair<std::string, MetadataValue>>;
 
 enum class ImageKind { Exr, Display };
 
+/// Pixel type in the file (the image's float values are converted on writing).
+enum class PixelType { UInt8, UInt16, Half, Float };
+
+/// What a file holds and how: values are stored as they are (linear radiance, any channel), or
+/// display-encoded (x 2^exposure, then the sRGB curve when `srgb`, clamped to [0, 1]).
+struct OutputFormat {
+  std::string format;                 // "openexr", "png", "jpeg": the file format (from the extension)
+  std::vector<std::string> channels;  // written in this order (names of the image's channels)
+  PixelType pixel_type = PixelType::Float;
+  bool display = false;               // display encoding (exposure, sRGB, clamp); false = linear as is
+  bool srgb = true;                   // display only: apply the sRGB curve
+  float exposure_ev = 0.0f;           // display only
+  std::string compression;            // EXR: "zip" (default), "none", "rle", "zips", "piz", "pxr24"
+};
+
 /// Kind of image for path's extension (.exr; .png, .jpg, .jpeg); throws UsageError otherwise.
 ImageKind image_kind_for(const std::string& path);
 
+/// The default format of path for image: EXR every channel as 32-bit float, ZIP; PNG/JPEG the
+/// first three channels (linear RGB), display-encoded (sRGB unless encode_srgb is false), 8 bits.
+OutputFormat output_format_for(const std::string& path, const Image& image, float exposure_ev = 0.0f,
+                               bool encode_srgb = true);
+
 /// Checks, before a render starts, that path can be written (extension, folder exists and is
-/// writable); throws UsageError naming the problem.
+/// writable); throws UsageError naming the problem. Formats written through the OpenImageIO
+/// module load it here, so a missing module is reported (std::runtime_error) before a render.
 void check_output_path(const std::string& path);
 
 /// The temporary file being written right now ("" when none): a signal handler may unlink it.
 const char* image_write_in_progress();
 
 /// Writes image to path through a temporary file in the same folder, renamed into place, so a
-/// failure never leaves a partial image under path. EXR: every channel, 32-bit float, ZIP, with
-/// metadata. PNG/JPEG: the first three channels (linear RGB) x 2^exposure_ev, sRGB-encoded
-/// (or taken as already display-referred when encode_srgb is false), clamped, 8 bits.
+/// failure never leaves a partial image under path. Metadata goes into EXR headers (int, float
+/// and string attributes) and, as far as the format allows, into other files.
+void write_image(const std::string& path, const Image& image, const ImageMetadata& metadata, const OutputFormat& format);
+
+/// write_image with output_format_for(path, image, exposure_ev, encode_srgb).
 void write_image(const std::string& path, const Image& image, const ImageMetadata& metadata, float exposure_ev,
                  bool encode_srgb = true);
 

@@ -1,12 +1,10 @@
-// Image decoding through OpenImageIO from memory, colour-converted with ImageBufAlgo.
+// glTF image decoding from memory through the OpenImageIO module (loaded by the first image a
+// material uses), colour-converted there with ImageBufAlgo.
 #include "io/gltf/gltf_images.h"
 
+#include "io/image_module.h"
 #include "lancer/core/error.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -39,26 +37,15 @@ Texture decode_image(const tinygltf::Image& image, bool srgb, const std::string&
   if (image.image.empty()) {
     throw SceneError(fmt::format("{}: no image data{}", where, image.uri.empty() ? "" : " (cannot read \"" + image.uri + "\")"));
   }
-  OIIO::Filesystem::IOMemReader reader(image.image.data(), image.image.size());
-  const std::string name = name_for(image);
-  // no config spec: a config without "oiio:ioproxy" would replace the proxy given here
-  auto in = OIIO::ImageInput::open(name, nullptr, &reader);
-  if (!in) throw SceneError(fmt::format("{}: cannot decode image: {}", where, OIIO::geterror()));
-  const OIIO::ImageSpec spec = in->spec();
-  const int nc = spec.nchannels;
-  if (spec.width <= 0 || spec.height <= 0 || nc <= 0) throw SceneError(fmt::format("{}: empty image", where));
-  OIIO::ImageBuf buf(OIIO::ImageSpec(spec.width, spec.height, nc, OIIO::TypeDesc::FLOAT));
-  std::vector<float> pixels(size_t(spec.width) * spec.height * size_t(nc));
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, pixels.data())) {
-    throw SceneError(fmt::format("{}: cannot decode image: {}", where, in->geterror()));
+  Image img;
+  std::string error;
+  if (!image_module(where).decode(image.image.data(), image.image.size(), name_for(image), srgb, img, error)) {
+    throw SceneError(fmt::format("{}: cannot decode image: {}", where, error));
   }
-  buf.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, pixels.data());
-  if (srgb && nc >= 3) {
-    // colour channels only; alpha stays linear
-    buf = OIIO::ImageBufAlgo::colorconvert(buf, "sRGB", "linear", false);
-    buf.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, pixels.data());
-  } else if (srgb) {
-    // grey (+ alpha): the sRGB curve on the grey channel
+  const int nc = img.channel_count();
+  std::vector<float>& pixels = img.pixels;
+  if (srgb && nc < 3) {
+    // grey (+ alpha): the sRGB curve on the grey channel (the module decodes colour channels)
     for (size_t i = 0; i < pixels.size(); i += size_t(nc)) {
       float& v = pixels[i];
       v = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
@@ -67,8 +54,8 @@ Texture decode_image(const tinygltf::Image& image, bool srgb, const std::string&
   Texture t;
   t.kind = TextureKind::Image;
   t.name = image.name.empty() ? image.uri : image.name;
-  t.width = spec.width;
-  t.height = spec.height;
+  t.width = img.width;
+  t.height = img.height;
   t.texels.resize(size_t(t.width) * t.height);
   for (size_t i = 0; i < t.texels.size(); ++i) {
     const float* p = &pixels[i * size_t(nc)];

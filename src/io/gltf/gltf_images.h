@@ -1,4 +1,4 @@
-// Private to src/io/gltf: glTF images kept encoded by tinygltf, then decoded with OpenImageIO.
+// Private to src/io/gltf: glTF images kept encoded by tinygltf, then decoded through the OpenImageIO module.
 #pragma once
 
 #include "lancer/scene/texture.h"
