@@ -3,6 +3,7 @@
 #include "app/compare_options.h"
 #include "lancer/io/image_reader.h"
 
+#include <future>
 #include <memory>
 
 namespace lancer::app {
@@ -18,8 +19,10 @@ Command add_compare_command(CLI::App& app) {
   cmd->add_option("reference", args->reference, "Reference image")->required();
   add_compare_options(cmd, args->compare);
   return [args] {
+    // the two files are decoded side by side (each decode is itself threaded by OpenEXR)
+    auto reference_read = std::async(std::launch::async, [&] { return read_image(args->reference); });
     const Image test = read_image(args->test);
-    const Image reference = read_image(args->reference);
+    const Image reference = reference_read.get();
     return run_comparison(test, args->test, reference, args->reference, args->compare);
   };
 }
