@@ -75,28 +75,25 @@ CompareReport compare_images(const Image& test_in, const Image& reference_in, co
     throw UsageError(fmt::format("the images have different sizes: test {}x{}, reference {}x{}", test_in.width,
                                  test_in.height, reference_in.width, reference_in.height));
   }
-  const Image test = select_channels(test_in, channels);
-  const Image ref = select_channels(reference_in, channels);
-  CompareReport report;
-  report.width = test.width;
-  report.height = test.height;
-  report.fail_threshold = fail_threshold;
-
   // figures on finite values: NaN/Inf are counted, then read as 0
+  Image ta = select_channels(test_in, channels), tb = select_channels(reference_in, channels);
+  CompareReport report;
+  report.width = ta.width;
+  report.height = ta.height;
+  report.fail_threshold = fail_threshold;
   const int nc = int(channels.size());
   std::vector<size_t> nonfinite_test(size_t(nc), 0), nonfinite_ref(size_t(nc), 0);
-  Image ta = test, tb = ref;
-  for (size_t i = 0; i < ta.pixels.size(); ++i) {
+  for (size_t i = 0, c = 0; i < ta.pixels.size(); ++i, c = c + 1 == size_t(nc) ? 0 : c + 1) {
     if (!std::isfinite(ta.pixels[i])) {
-      ++nonfinite_test[i % size_t(nc)];
+      ++nonfinite_test[c];
       ta.pixels[i] = 0.0f;
     }
     if (!std::isfinite(tb.pixels[i])) {
-      ++nonfinite_ref[i % size_t(nc)];
+      ++nonfinite_ref[c];
       tb.pixels[i] = 0.0f;
     }
   }
-  const double pixels = double(test.width) * test.height;
+  const double pixels = double(ta.width) * ta.height;
   const std::vector<CompareResults> results = compare_like_oiio(ta, tb, float(fail_threshold));
 
   auto figures = [&](const CompareResults& r, int c0, int c1, const std::string& name) {
