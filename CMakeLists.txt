@@ -48,7 +48,7 @@ add_library(lancer_core STATIC ${LANCER_CORE_SOURCES}
 target_include_directories(lancer_core PUBLIC include PRIVATE src)
 target_link_libraries(lancer_core
   PUBLIC glm::glm
-  PRIVATE embree TBB::tbb OpenEXR::OpenEXR TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json fmt::fmt ${CMAKE_DL_LIBS})
+  PRIVATE embree TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json fmt::fmt ${CMAKE_DL_LIBS})
 
 # OpenImageIO lives in a module that lancer loads (dlopen) only for the formats other than EXR:
 # linking it would cost every process 0.3-0.6 s of dynamic linking (docs/startup.md). It is

@@ -85,22 +85,34 @@ TEST(OiioInterop, ExrWrittenByLancerReadsTheSameThroughOpenImageIo) {
 
 TEST(OiioInterop, ExrWrittenByOpenImageIoReadsTheSameThroughLancer) {
   const std::string dir = test::temp_dir("oiio-interop-read");
-  const Image img = random_image(6, 5, {"B", "A", "G", "R", "Z", "P.X", "P.Y", "extra"});
-  OIIO::ImageSpec spec(6, 5, img.channel_count(), OIIO::TypeDesc::HALF);  // half channels: converted on reading
-  spec.channelnames = img.channels;
-  spec.x = 2, spec.y = 3, spec.full_width = 10, spec.full_height = 9;
-  spec.attribute("compression", "piz");
-  spec.attribute("lancer:spp", 4);
-  spec.attribute("lancer:filter_radius", 1.5f);
-  spec.attribute("lancer:sampler", "sobol");
-  spec.attribute("ImageDescription", "a note");
-  auto out = OIIO::ImageOutput::create(dir + "/o.exr");
-  ASSERT_TRUE(out && out->open(dir + "/o.exr", spec));
-  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data()) && out->close());
-  const Image ours = read_image(dir + "/o.exr"), theirs = read_with_oiio(dir + "/o.exr");
-  expect_same(ours, theirs, "o.exr");
-  EXPECT_EQ(ours.metadata.at("compression"), "piz");
-  EXPECT_EQ(ours.metadata.at("ImageDescription"), "a note");
+  const Image img = random_image(40, 37, {"B", "A", "G", "R", "Z", "P.X", "P.Y", "extra"});
+  struct Case {
+    const char* name;
+    OIIO::TypeDesc type;
+    const char* compression;
+    int tile;  // 0: scanlines
+  };
+  // scanline files go through OpenEXR's C core, tiled and DWA ones through Imf::InputFile
+  for (const Case& c : {Case{"piz-half", OIIO::TypeDesc::HALF, "piz", 0}, Case{"zip-float", OIIO::TypeDesc::FLOAT, "zip", 0},
+                        Case{"dwaa-float", OIIO::TypeDesc::FLOAT, "dwaa", 0}, Case{"tiled-half", OIIO::TypeDesc::HALF, "zip", 16}}) {
+    OIIO::ImageSpec spec(img.width, img.height, img.channel_count(), c.type);
+    spec.channelnames = img.channels;
+    spec.x = 2, spec.y = 3, spec.full_width = 50, spec.full_height = 45;
+    spec.tile_width = spec.tile_height = c.tile;
+    spec.attribute("compression", c.compression);
+    spec.attribute("lancer:spp", 4);
+    spec.attribute("lancer:filter_radius", 1.5f);
+    spec.attribute("lancer:sampler", "sobol");
+    spec.attribute("ImageDescription", "a note");
+    const std::string path = dir + "/" + c.name + ".exr";
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out && out->open(path, spec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data()) && out->close());
+    const Image ours = read_image(path), theirs = read_with_oiio(path);
+    expect_same(ours, theirs, c.name);
+    EXPECT_EQ(ours.metadata.at("compression"), c.compression);
+    EXPECT_EQ(ours.metadata.at("ImageDescription"), "a note");
+  }
 }
 
 TEST(OiioInterop, ReferenceImagesReadTheSameThroughBoth) {

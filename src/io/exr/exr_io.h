@@ -20,6 +20,11 @@ bool has_exr_magic(const std::string& path);
 /// the file when it cannot be read.
 std::optional<Image> read_exr(const std::string& path);
 
+/// Decodes the pixels of a scanline EXR into img (its channels, size and data window already set
+/// from the header) with OpenEXR's C core; false for the files it leaves to Imf::InputFile
+/// (tiled ones, DWAA/DWAB compression), std::runtime_error when the data cannot be decoded.
+bool decode_scanlines(const std::string& path, Image& img);
+
 /// Writes format.channels of image to file: float or half pixels, format.compression (ZIP by
 /// default), crop windows, metadata as int, float and string attributes; throws an exception
 /// (std::runtime_error or OpenEXR's) whose message says why, without the file name.

@@ -167,7 +167,7 @@ bool has_exr_magic(const std::string& path) {
 }
 
 std::optional<Image> read_exr(const std::string& path) {
-  use_all_cores();
+  use_all_cores();  // for Imf::InputFile (tiled files)
   try {
     Imf::InputFile file(path.c_str());
     const Imf::Header& header = file.header();
@@ -187,13 +187,15 @@ std::optional<Image> read_exr(const std::string& path) {
     img.channels = channels_in_oiio_order(header.channels());
     const size_t nc = img.channels.size();
     img.pixels.assign(size_t(img.width) * size_t(img.height) * nc, 0.0f);
-    Imf::FrameBuffer fb;
-    for (size_t c = 0; c < nc; ++c) {
-      fb.insert(img.channels[c], Imf::Slice::Make(Imf::FLOAT, img.pixels.data() + c, data, sizeof(float) * nc,
-                                                  sizeof(float) * nc * size_t(img.width)));
+    if (!decode_scanlines(path, img)) {
+      Imf::FrameBuffer fb;
+      for (size_t c = 0; c < nc; ++c) {
+        fb.insert(img.channels[c], Imf::Slice::Make(Imf::FLOAT, img.pixels.data() + c, data, sizeof(float) * nc,
+                                                    sizeof(float) * nc * size_t(img.width)));
+      }
+      file.setFrameBuffer(fb);
+      file.readPixels(data.min.y, data.max.y);
     }
-    file.setFrameBuffer(fb);
-    file.readPixels(data.min.y, data.max.y);
     img.metadata = metadata_of(header);
     return img;
   } catch (const std::exception& e) {
