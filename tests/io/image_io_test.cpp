@@ -75,6 +75,7 @@ TEST(ImageIo, ExrChannelsComeInOpenImageIoOrder) {
   EXPECT_EQ(channel_at(back, 2, 1, "N.X"), channel_at(img, 2, 1, "N.X"));
 }
 
+// Checked against IEEE half precision: exact for 0.5, 2048, -3; 0.1 rounded within 2^-11.
 TEST(ImageIo, HalfExrStoresHalfPrecision) {
   const std::string dir = test::temp_dir("image-io-half");
   Image img;
@@ -91,6 +92,7 @@ TEST(ImageIo, HalfExrStoresHalfPrecision) {
   EXPECT_NEAR(back.pixels[2], 0.1f, 0.1f / 2048);  // half has an 11-bit significand
 }
 
+// Atomic writes: a write that fails leaves neither the target nor its temporary file.
 TEST(ImageIo, FailedWritesLeaveNoFileAndNameThePath) {
   const std::string dir = test::temp_dir("image-io-fail");
   const Image img = random_image(4, 4, {"R", "G", "B"}, 1);
