@@ -41,7 +41,7 @@ configure_file(src/io/default_scene.cpp.in ${CMAKE_BINARY_DIR}/generated/default
 configure_file(src/core/version.cpp.in ${CMAKE_BINARY_DIR}/generated/version.cpp @ONLY)
 
 file(GLOB_RECURSE LANCER_CORE_SOURCES CONFIGURE_DEPENDS
-  src/core/*.cpp src/scene/*.cpp src/accel/*.cpp src/render/*.cpp src/io/*.cpp src/io/gltf/*.cpp src/compare/*.cpp)
+  src/core/*.cpp src/scene/*.cpp src/light/*.cpp src/bsdf/*.cpp src/accel/*.cpp src/render/*.cpp src/io/*.cpp src/io/gltf/*.cpp src/compare/*.cpp)
 add_library(lancer_core STATIC ${LANCER_CORE_SOURCES}
   ${CMAKE_BINARY_DIR}/generated/default_scene.cpp
   ${CMAKE_BINARY_DIR}/generated/version.cpp)
@@ -76,16 +76,17 @@ target_include_directories(lancer PRIVATE src)
 install(TARGETS lancer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS lancer_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lancer)
 
-# Procedural meshes for the sample scenes (dense OBJ files are generated, not committed).
+# Procedural meshes for the sample scenes (dense OBJ files are generated into the build folder,
+# next to the binary, where scenes find them: see include/lancer/io/asset_path.h).
 add_executable(lancer-mkmesh tools/mkmesh.cpp)
 target_link_libraries(lancer-mkmesh PRIVATE glm::glm)
-set(LANCER_GENERATED_MESH_DIR ${CMAKE_SOURCE_DIR}/scenes/meshes/generated)
+set(LANCER_GENERATED_MESH_DIR ${CMAKE_BINARY_DIR}/scenes/meshes/generated)
 add_custom_command(
   OUTPUT ${LANCER_GENERATED_MESH_DIR}/knot.obj
   COMMAND ${CMAKE_COMMAND} -E make_directory ${LANCER_GENERATED_MESH_DIR}
   COMMAND lancer-mkmesh knot 200000 ${LANCER_GENERATED_MESH_DIR}/knot.obj
   DEPENDS lancer-mkmesh
-  COMMENT "Generating scenes/meshes/generated/knot.obj")
+  COMMENT "Generating ${LANCER_GENERATED_MESH_DIR}/knot.obj")
 add_custom_target(scene_meshes ALL DEPENDS ${LANCER_GENERATED_MESH_DIR}/knot.obj)
 
 if(LANCER_BUILD_TESTS)

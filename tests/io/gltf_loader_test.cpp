@@ -2,6 +2,7 @@
 #include "lancer/core/error.h"
 #include "lancer/core/log.h"
 #include "lancer/io/gltf_loader.h"
+#include "lancer/light/light.h"
 #include "lancer/io/scene_json.h"
 #include "lancer/render/renderer.h"
 #include "support/gltf_fixture.h"
@@ -97,7 +98,7 @@ TEST(GltfCameras, PerspectiveCameraGivesTheSameImageAsTheNativeCamera) {
   f.root({{"mesh", 0}});
   f.j["cameras"].push_back({{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"aspectRatio", 1.0}, {"znear", 0.1}}}});
   f.root({{"camera", 0}, {"translation", {0.3, 0.2, 4}}});
-  f.j["extensions"]["KHR_lights_punctual"]["lights"].push_back({{"type", "point"}, {"intensity", 5}});
+  f.j["extensions"]["KHR_lights_punctual"]["lights"].push_back({{"type", "point"}, {"intensity", 5 * 683}});  // 5 W/sr
   f.root({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}, {"translation", {1, 1, 2}}});
   Scene g = load(f, "camera");
   EXPECT_EQ(g.render.width, 512);
@@ -164,24 +165,19 @@ TEST(GltfLights, PunctualLightsFollowNodesAndTheSpotFormula) {
   EXPECT_EQ(spot.kind, LightKind::Spot);
   EXPECT_NEAR(spot.position.y, 3.0, 1e-12);
   EXPECT_NEAR(spot.direction.y, -1.0, 1e-12);
-  EXPECT_FLOAT_EQ(spot.intensity.g, 4.0f);  // colour x intensity
+  EXPECT_FLOAT_EQ(spot.intensity.g, 4.0f / 683.0f);  // colour x intensity (candela) / 683 lm/W
   EXPECT_FLOAT_EQ(spot.cos_inner, std::cos(0.2f));
   EXPECT_FLOAT_EQ(spot.range, 10.0f);
   // irradiance at a point 0.35 rad off axis, 2 below the light
-  RenderLight r;
-  r.kind = spot.kind;
-  r.position = Vec3(spot.position);
-  r.direction = Vec3(spot.direction);
-  r.intensity = spot.intensity;
-  r.cos_inner = spot.cos_inner;
-  r.cos_outer = spot.cos_outer;
-  r.range = spot.range;
+  const SpotLight r{Vec3(spot.position), Vec3(spot.direction), spot.intensity, spot.cos_inner, spot.cos_outer, spot.range};
   const float angle = 0.35f, d = 2.0f / std::cos(angle);
   const Vec3 p(2.0f * std::tan(angle), 1.0f, 0.0f);
   const float scale = 1.0f / std::max(0.001f, std::cos(0.2f) - std::cos(0.5f));
   const float falloff = std::pow(std::clamp((std::cos(angle) - std::cos(0.5f)) * scale, 0.0f, 1.0f), 2.0f);
-  const float window = std::pow(std::clamp(1.0f - std::pow(d / 10.0f, 4.0f), 0.0f, 1.0f), 2.0f);
-  EXPECT_NEAR(sample_light(r, p).irradiance.r, 8.0f * falloff * window / (d * d), 1e-5f);
+  // KHR_lights_punctual's recommended range window: clamp(1 - (d / range)^4, 0, 1) / d^2; glTF
+  // candela as W/sr by 683 lm/W (docs/gltf.md, light units)
+  const float window = std::clamp(1.0f - std::pow(d / 10.0f, 4.0f), 0.0f, 1.0f);
+  EXPECT_NEAR(sample(r, p).radiance.r, 8.0f / 683.0f * falloff * window / (d * d), 1e-8f);
   EXPECT_EQ(s.lights[1].kind, LightKind::Directional);
 }
 
@@ -224,17 +220,27 @@ TEST(GltfMaterials, FactorsAndExtensionsMapToTheMaterial) {
   EXPECT_FLOAT_EQ(d.metallic, 1.0f);
   EXPECT_FLOAT_EQ(d.roughness, 1.0f);
   EXPECT_EQ(d.back_face, BackFace::Cull);
-  EXPECT_TRUE(s.lights.empty());  // an emissive surface: no default light rig
+  EXPECT_TRUE(s.lights.empty());
 }
 
-TEST(GltfLights, DefaultRigOnlyWithoutLightsAndEmitters) {
+TEST(GltfLights, DefaultEnvironmentWithoutPunctualLightsEvenWithEmitters) {
   GltfFixture f;
   f.triangle_mesh(triangle);
   f.root({{"mesh", 0}});
-  EXPECT_EQ(load(f, "rig").lights.size(), 2u);
+  const Scene lit = load(f, "rig");
+  EXPECT_TRUE(lit.lights.empty());
+  EXPECT_TRUE(lit.environment.enabled);
+  EXPECT_EQ(lit.environment.source, "built-in studio");
   GltfOptions off;
   off.default_lights = false;
-  EXPECT_TRUE(load(f, "norig", off).lights.empty());
+  EXPECT_FALSE(load(f, "norig", off).environment.enabled);
+  // an emissive surface (a decal) does not switch it off; a punctual light does
+  f.j["materials"].push_back({{"emissiveFactor", {1, 1, 1}}});
+  f.j["meshes"][0]["primitives"][0]["material"] = 0;
+  EXPECT_TRUE(load(f, "emissive").environment.enabled);
+  f.j["extensions"]["KHR_lights_punctual"]["lights"].push_back({{"type", "point"}, {"intensity", 5}});
+  f.root({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  EXPECT_FALSE(load(f, "lamp").environment.enabled);
 }
 
 TEST(GltfExtensions, UnsupportedRequiredExtensionIsAnError) {
