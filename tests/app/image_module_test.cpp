@@ -1,5 +1,6 @@
 // The lancer binary loads OpenImageIO (through its module) only when a file needs it, as the
 // dynamic linker itself reports (LD_DEBUG=files), and says clearly when the module is missing.
+// Environment maps go the same way: an EXR one needs no module, a PNG (or .hdr) one loads it.
 #include "support/test_scenes.h"
 
 #include <gtest/gtest.h>
@@ -28,6 +29,7 @@ TEST(ImageModule, ExrOnlyProcessesNeverLoadOpenImageIo) {
   EXPECT_FALSE(loads_oiio("render " + scenes + "cornell-gltf.gltf" + small + " --seed 2 -o " + dir + "/b.exr"));
   EXPECT_FALSE(loads_oiio("compare " + dir + "/a.exr " + dir + "/b.exr --max-rmse 10 --fail-percent 100"));
   EXPECT_FALSE(loads_oiio("merge " + dir + "/a.exr -o " + dir + "/m.exr"));
+  EXPECT_FALSE(loads_oiio("render" + small + " --env " + dir + "/a.exr -o " + dir + "/e.exr"));
 }
 
 TEST(ImageModule, PngOutputAndTexturedGltfLoadIt) {
@@ -35,6 +37,7 @@ TEST(ImageModule, PngOutputAndTexturedGltfLoadIt) {
   EXPECT_TRUE(loads_oiio("render" + small + " -o " + dir + "/a.png"));
   EXPECT_TRUE(loads_oiio("render " + scenes + "textured.gltf" + small + " -o " + dir + "/t.exr"));
   EXPECT_TRUE(loads_oiio("compare " + dir + "/a.png " + dir + "/a.png"));
+  EXPECT_TRUE(loads_oiio("render" + small + " --env " + dir + "/a.png -o " + dir + "/e.exr"));
 }
 
 TEST(ImageModule, MissingModuleIsAClearErrorNamingTheFile) {
