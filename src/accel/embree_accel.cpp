@@ -1,6 +1,5 @@
 // All Embree calls live here: device, scenes, triangle/sphere/instance geometry, ray queries.
 #include "lancer/accel/embree_accel.h"
-#include "lancer/accel/ray_recorder.h"
 
 #include "accel/analytic_shapes.h"
 
@@ -20,8 +19,6 @@
 
 namespace lancer {
 namespace {
-
-thread_local RayRecorder* t_recorder = nullptr;
 
 // Embree reports errors through this callback (C code: no exception may cross it); the message
 // is kept and raised by the next commit.
@@ -213,8 +210,6 @@ void EmbreeAccel::commit() {
 size_t EmbreeAccel::memory_bytes() const { return size_t(std::max<int64_t>(0, m_impl->bytes.load())); }
 double EmbreeAccel::build_seconds() const { return m_impl->build_seconds; }
 
-void set_thread_ray_recorder(RayRecorder* recorder) { t_recorder = recorder; }
-RayRecorder* thread_ray_recorder() { return t_recorder; }
 
 namespace {
 
@@ -250,7 +245,6 @@ constexpr float blocked_tfar = -std::numeric_limits<float>::infinity();  // what
 }  // namespace
 
 bool EmbreeAccel::intersect(const Ray& ray, RawHit& hit) const {
-  if (t_recorder) t_recorder->rays.push_back({ray, false, false});
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
@@ -268,9 +262,6 @@ bool EmbreeAccel::intersect(const Ray& ray, RawHit& hit) const {
 }
 
 void EmbreeAccel::intersect16(const Ray* rays, int n, RawHit* hits, bool* hit) const {
-  if (t_recorder) {
-    for (int i = 0; i < n; ++i) t_recorder->rays.push_back({rays[i], false, true});
-  }
   alignas(64) int valid[16];
   alignas(64) RTCRayHit16 rh;
   fill_ray16(rh.ray, valid, rays, n, false);
@@ -294,7 +285,6 @@ void EmbreeAccel::intersect16(const Ray* rays, int n, RawHit* hits, bool* hit) c
 }
 
 bool EmbreeAccel::occluded(const Ray& ray) const {
-  if (t_recorder) t_recorder->rays.push_back({ray, true, false});
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay r;
@@ -304,9 +294,6 @@ bool EmbreeAccel::occluded(const Ray& ray) const {
 }
 
 void EmbreeAccel::occluded16(const Ray* rays, int n, bool* blocked) const {
-  if (t_recorder) {
-    for (int i = 0; i < n; ++i) t_recorder->rays.push_back({rays[i], true, false});
-  }
   alignas(64) int valid[16];
   alignas(64) RTCRay16 r;
   fill_ray16(r, valid, rays, n, true);

@@ -53,7 +53,8 @@ Ray shadow_ray(const ShadingPoint& sp, const Vec3& target, bool at_infinity, con
 
 }  // namespace
 
-Rgb WhittedIntegrator::light_contribution(const ShadingPoint& sp, const Bsdf& bsdf, const LightSample& ls, float pick_pdf,
+template <class Tap>
+Rgb BasicWhittedIntegrator<Tap>::light_contribution(const ShadingPoint& sp, const Bsdf& bsdf, const LightSample& ls, float pick_pdf,
                                           float lobe_count, RayCounts& counts) const {
   // shadow rays leave above the surface, or from the lifted point of a smooth mesh's front
   const bool above = glm::dot(sp.ng, ls.wi) > 0.0f;
@@ -83,11 +84,13 @@ Rgb WhittedIntegrator::light_contribution(const ShadingPoint& sp, const Bsdf& bs
     shadow = shadow_ray(sp, offset_ray_origin(light_point, sp.si.p - ls.p, m_options.offset), false, m_options.offset);
   }
   ++counts.shadow;
+  m_tap.occluded(shadow);
   if (m_scene.occluded(shadow)) return Rgb(0.0f);
   return f * ls.radiance / (ls.pdf * pick_pdf);
 }
 
-Rgb WhittedIntegrator::direct_light(const ShadingPoint& sp, const Bsdf& bsdf, float lobe_count, Sampler& sampler,
+template <class Tap>
+Rgb BasicWhittedIntegrator<Tap>::direct_light(const ShadingPoint& sp, const Bsdf& bsdf, float lobe_count, Sampler& sampler,
                                     RayCounts& counts) const {
   Rgb sum(0.0f);
   const std::vector<RenderLight>& lights = m_scene.render_lights();
@@ -137,7 +140,8 @@ Rgb WhittedIntegrator::direct_light(const ShadingPoint& sp, const Bsdf& bsdf, fl
   return sum;
 }
 
-float WhittedIntegrator::light_mis_weight(const PendingRay& pr, int32_t index, const SurfaceInteraction* si) const {
+template <class Tap>
+float BasicWhittedIntegrator<Tap>::light_mis_weight(const PendingRay& pr, int32_t index, const SurfaceInteraction* si) const {
   if (pr.lobe_pdf <= 0.0f || !m_options.glossy_mis || m_options.light_samples <= 0 || index < 0) return 1.0f;
   const std::vector<uint32_t>& area = m_scene.area_lights();
   float pick = 1.0f;
@@ -151,5 +155,8 @@ float WhittedIntegrator::light_mis_weight(const PendingRay& pr, int32_t index, c
                              : light_pdf_direction(light, pr.lobe_origin, glm::normalize(pr.ray.d), m_options.light_sampling);
   return power_heuristic(pr.lobe_count * pr.lobe_pdf, float(m_options.light_samples) * pick * pdf_light);
 }
+
+template class BasicWhittedIntegrator<NoRayTap>;
+template class BasicWhittedIntegrator<RecordingRayTap>;
 
 }  // namespace lancer

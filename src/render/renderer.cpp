@@ -11,17 +11,28 @@
 #include <atomic>
 #include <cmath>
 #include <chrono>
+#include <memory>
 #include <mutex>
+#include <optional>
 
 namespace lancer {
 namespace {
 
 struct ThreadState {
-  ThreadState(const Scene& scene, const IntegratorOptions& options) : integrator(scene, options) {}
+  ThreadState(const Scene& scene, const IntegratorOptions& options, bool record)
+      : integrator(scene, options), recorder(record ? std::make_unique<RayRecorder>() : nullptr) {
+    if (record) recording.emplace(scene, options, RecordingRayTap{recorder.get()});
+  }
+  /// Radiance along a camera ray (first_hit: its packet query's result, or null for a miss).
+  Rgb li(const Ray& ray, const RawHit* first_hit, bool first_known, Sampler& sampler) {
+    if (recording) return first_known ? recording->li_from_hit(ray, first_hit, sampler, counts, stack) : recording->li(ray, sampler, counts, stack);
+    return first_known ? integrator.li_from_hit(ray, first_hit, sampler, counts, stack) : integrator.li(ray, sampler, counts, stack);
+  }
   WhittedIntegrator integrator;  // one per thread: it keeps per-call scratch state
+  std::unique_ptr<RayRecorder> recorder;                  // with options.record_rays
+  std::optional<RecordingWhittedIntegrator> recording;    // the same, appending each ray to recorder
   RayCounts counts;
   std::vector<PendingRay> stack;
-  RayRecorder recorder;  // with options.record_rays
 };
 
 using Clock = std::chrono::steady_clock;
@@ -57,7 +68,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   const int tile_count = tiles_x * tiles_y;
 
   const CameraRays& camera = scene.camera_rays();
-  tbb::enumerable_thread_specific<ThreadState> states([&] { return ThreadState(scene, options.integrator); });
+  tbb::enumerable_thread_specific<ThreadState> states([&] { return ThreadState(scene, options.integrator, options.record_rays); });
   std::atomic<int> tiles_done{0};
   std::mutex progress_mutex;
   const auto start = Clock::now();
@@ -75,7 +86,6 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   auto render_tile = [&](int t) {
     if (options.stop && options.stop->load() >= 2) return;  // abandon the pass
     ThreadState& state = states.local();
-    if (options.record_rays) set_thread_ray_recorder(&state.recorder);
     Sampler sampler(options.sampler, rs.spp, rs.seed);
     const int x0 = std::max(cx0, (tx_first + t % tiles_x) * tile), y0 = std::max(cy0, (ty_first + t / tiles_x) * tile);
     const int x1 = std::min((tx_first + t % tiles_x + 1) * tile, cx1), y1 = std::min((ty_first + t / tiles_x + 1) * tile, cy1);
@@ -114,12 +124,15 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
     int queued = 0;
     auto flush = [&] {
       if (queued == 0) return;
+      if (state.recorder) {
+        for (int i = 0; i < queued; ++i) state.recorder->rays.push_back({rays[i], false, true});
+      }
       scene.accel().intersect16(rays, queued, hits, hit);
       for (int i = 0; i < queued; ++i) {
         const CameraSample& c = batch[i];
         sampler.start(c.sx, c.sy, c.s);
         accumulate(c.sx, c.sy, c.px, c.py, c.inside,
-                   state.integrator.li_from_hit(rays[i], hit[i] ? &hits[i] : nullptr, sampler, state.counts, state.stack));
+                   state.li(rays[i], hit[i] ? &hits[i] : nullptr, true, sampler));
       }
       queued = 0;
     };
@@ -142,12 +155,11 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
             if (++queued == 16) flush();
             continue;
           }
-          accumulate(sx, sy, px, py, inside, state.integrator.li(ray, sampler, state.counts, state.stack));
+          accumulate(sx, sy, px, py, inside, state.li(ray, nullptr, false, sampler));
         }
       }
     }
     flush();
-    if (options.record_rays) set_thread_ray_recorder(nullptr);
     const int done = ++tiles_done;
     if (options.progress && progress_mutex.try_lock()) {
       const auto now = Clock::now();
@@ -185,7 +197,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   for (ThreadState& s : states) {
     out.counts += s.counts;
-    if (options.record_rays) out.rays.push_back(std::move(s.recorder));
+    if (s.recorder) out.rays.push_back(std::move(*s.recorder));
   }
   if (options.progress) options.progress(1.0);
   return out;

@@ -44,14 +44,17 @@ PendingRay continuation(const PendingRay& parent, const ShadingPoint& sp, const 
 
 }  // namespace
 
-WhittedIntegrator::WhittedIntegrator(const Scene& scene, const IntegratorOptions& options)
-    : m_scene(scene), m_options(options) {}
+template <class Tap>
+BasicWhittedIntegrator<Tap>::BasicWhittedIntegrator(const Scene& scene, const IntegratorOptions& options, Tap tap)
+    : m_scene(scene), m_options(options), m_tap(tap) {}
 
-int WhittedIntegrator::lobe_samples(const PendingRay& pr) const {
+template <class Tap>
+int BasicWhittedIntegrator<Tap>::lobe_samples(const PendingRay& pr) const {
   return pr.glossy_split ? 1 : std::max(1, m_options.glossy_samples);
 }
 
-double WhittedIntegrator::image_share(const Rgb& weight, const MediumStack& media) const {
+template <class Tap>
+double BasicWhittedIntegrator<Tap>::image_share(const Rgb& weight, const MediumStack& media) const {
   // radiance weights inside a medium of index eta carry 1 / eta^2 relative to the camera's
   // medium, which they regain when the path leaves it
   auto ior = [&](uint32_t id) { return id == MediumStack::none ? 1.0 : double(m_scene.materials[id].ior); };
@@ -59,7 +62,8 @@ double WhittedIntegrator::image_share(const Rgb& weight, const MediumStack& medi
   return double(luminance(weight)) * eta * eta;
 }
 
-void WhittedIntegrator::push(std::vector<PendingRay>& stack, PendingRay ray) const {
+template <class Tap>
+void BasicWhittedIntegrator<Tap>::push(std::vector<PendingRay>& stack, PendingRay ray) const {
   if (max_component(ray.weight) < m_options.min_weight) {
     m_truncated += image_share(ray.weight, ray.media);
     return;
@@ -67,16 +71,19 @@ void WhittedIntegrator::push(std::vector<PendingRay>& stack, PendingRay ray) con
   stack.push_back(std::move(ray));
 }
 
-Rgb WhittedIntegrator::li(const Ray& camera_ray, Sampler& sampler, RayCounts& counts, std::vector<PendingRay>& stack) const {
+template <class Tap>
+Rgb BasicWhittedIntegrator<Tap>::li(const Ray& camera_ray, Sampler& sampler, RayCounts& counts, std::vector<PendingRay>& stack) const {
   return trace(camera_ray, nullptr, false, sampler, counts, stack);
 }
 
-Rgb WhittedIntegrator::li_from_hit(const Ray& camera_ray, const RawHit* first_hit, Sampler& sampler, RayCounts& counts,
+template <class Tap>
+Rgb BasicWhittedIntegrator<Tap>::li_from_hit(const Ray& camera_ray, const RawHit* first_hit, Sampler& sampler, RayCounts& counts,
                                    std::vector<PendingRay>& stack) const {
   return trace(camera_ray, first_hit, true, sampler, counts, stack);
 }
 
-Rgb WhittedIntegrator::trace(const Ray& camera_ray, const RawHit* first_hit, bool first_known, Sampler& sampler,
+template <class Tap>
+Rgb BasicWhittedIntegrator<Tap>::trace(const Ray& camera_ray, const RawHit* first_hit, bool first_known, Sampler& sampler,
                              RayCounts& counts, std::vector<PendingRay>& stack) const {
   Rgb radiance(0.0f);
   m_truncated = 0.0;
@@ -101,6 +108,7 @@ Rgb WhittedIntegrator::trace(const Ray& camera_ray, const RawHit* first_hit, boo
       hit = first_hit != nullptr;
       if (hit) m_scene.interaction(pr.ray, *first_hit, si);
     } else {
+      m_tap.intersect(pr.ray);
       hit = m_scene.intersect(pr.ray, si);
     }
     // absorption over the segment inside the current medium (Beer-Lambert); a ray that escapes
@@ -129,7 +137,8 @@ Rgb WhittedIntegrator::trace(const Ray& camera_ray, const RawHit* first_hit, boo
   return radiance;
 }
 
-Rgb WhittedIntegrator::escaped_radiance(const PendingRay& pr) const {
+template <class Tap>
+Rgb BasicWhittedIntegrator<Tap>::escaped_radiance(const PendingRay& pr) const {
   const int32_t env = m_scene.environment_light();
   if (env < 0) return m_scene.render.background;
   const Vec3 d = glm::normalize(pr.ray.d);
@@ -137,7 +146,8 @@ Rgb WhittedIntegrator::escaped_radiance(const PendingRay& pr) const {
   return l * light_mis_weight(pr, env, nullptr);
 }
 
-void WhittedIntegrator::shade(const PendingRay& pr, const ShadingPoint& sp, const Material& m, Sampler& sampler,
+template <class Tap>
+void BasicWhittedIntegrator<Tap>::shade(const PendingRay& pr, const ShadingPoint& sp, const Material& m, Sampler& sampler,
                               Rgb& radiance, RayCounts& counts, std::vector<PendingRay>& stack) const {
   const bool passes_light = transmissive(m);
   if (!sp.front && !passes_light && m.back_face == BackFace::Cull) {
@@ -182,7 +192,8 @@ void WhittedIntegrator::shade(const PendingRay& pr, const ShadingPoint& sp, cons
   if (lobes_here & lobe::glossy) scatter_glossy(pr, sp, bsdf, beyond, sampler, stack);
 }
 
-void WhittedIntegrator::scatter_delta(const PendingRay& pr, const ShadingPoint& sp, const Bsdf& bsdf, const MediumStack& beyond,
+template <class Tap>
+void BasicWhittedIntegrator<Tap>::scatter_delta(const PendingRay& pr, const ShadingPoint& sp, const Bsdf& bsdf, const MediumStack& beyond,
                                       float eta, std::vector<PendingRay>& stack) const {
   const DeltaLobes d = delta_lobes(bsdf, sp.to_local(sp.wo));
   for (int i = 0; i < d.count; ++i) {
@@ -202,7 +213,8 @@ void WhittedIntegrator::scatter_delta(const PendingRay& pr, const ShadingPoint& 
   }
 }
 
-void WhittedIntegrator::scatter_glossy(const PendingRay& pr, const ShadingPoint& sp, const Bsdf& bsdf, const MediumStack& beyond,
+template <class Tap>
+void BasicWhittedIntegrator<Tap>::scatter_glossy(const PendingRay& pr, const ShadingPoint& sp, const Bsdf& bsdf, const MediumStack& beyond,
                                        Sampler& sampler, std::vector<PendingRay>& stack) const {
   const int k = lobe_samples(pr);
   const uint32_t dim = sampler.next_dimension(), dim_choice = sampler.next_dimension();
@@ -225,5 +237,8 @@ void WhittedIntegrator::scatter_glossy(const PendingRay& pr, const ShadingPoint&
     push(stack, std::move(r));
   }
 }
+
+template class BasicWhittedIntegrator<NoRayTap>;
+template class BasicWhittedIntegrator<RecordingRayTap>;
 
 }  // namespace lancer

@@ -16,14 +16,10 @@ struct RecordedRay {
   bool camera = false;   // a camera ray's closest-hit query (traced in a 16-ray packet: the renderer's default)
 };
 
-/// Rays in the order one thread traced them (tiles keep their coherence).
+/// Rays in the order one thread traced them (tiles keep their coherence), appended by the
+/// renderer's recording integrator (render/whitted_integrator.h, RecordingRayTap).
 struct RayRecorder {
   std::vector<RecordedRay> rays;
 };
-
-/// The calling thread's recorder (nullptr = not recording, the default): EmbreeAccel appends
-/// every query the thread makes while one is set.
-void set_thread_ray_recorder(RayRecorder* recorder);
-RayRecorder* thread_ray_recorder();
 
 }  // namespace lancer

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "lancer/accel/embree_accel.h"
+#include "lancer/accel/ray_recorder.h"
 #include "lancer/bsdf/bsdf.h"
 #include "lancer/core/color.h"
 #include "lancer/core/ray.h"
@@ -53,9 +54,23 @@ struct PendingRay {
   bool glossy_split = false;   // a glossy hit upstream already split the path
 };
 
-class WhittedIntegrator {
+/// What the integrator does with each ray it traces: nothing when rendering, or append it to a
+/// RayRecorder (`lancer bench --trace-only` replays them). A template parameter of the integrator,
+/// so a render pays nothing for the bench's instrumentation.
+struct NoRayTap {
+  void intersect(const Ray&) const {}
+  void occluded(const Ray&) const {}
+};
+struct RecordingRayTap {
+  RayRecorder* recorder = nullptr;
+  void intersect(const Ray& ray) const { recorder->rays.push_back({ray, false, false}); }
+  void occluded(const Ray& ray) const { recorder->rays.push_back({ray, true, false}); }
+};
+
+template <class Tap>
+class BasicWhittedIntegrator {
  public:
-  WhittedIntegrator(const Scene& scene, const IntegratorOptions& options);
+  BasicWhittedIntegrator(const Scene& scene, const IntegratorOptions& options, Tap tap = {});
 
   /// Radiance along a camera ray. `stack` is scratch space reused across calls (no recursion:
   /// any max_depth is safe for the thread's stack).
@@ -90,8 +105,12 @@ class WhittedIntegrator {
 
   const Scene& m_scene;
   IntegratorOptions m_options;
+  Tap m_tap;
   // weight of rays cut in the current li() call; one integrator per thread (see renderer)
   mutable double m_truncated = 0.0;
 };
+
+using WhittedIntegrator = BasicWhittedIntegrator<NoRayTap>;
+using RecordingWhittedIntegrator = BasicWhittedIntegrator<RecordingRayTap>;
 
 }  // namespace lancer
