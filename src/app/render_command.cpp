@@ -364,7 +364,7 @@ Command add_render_command(CLI::App& app) {
   cmd->add_option("--spp", args->spp, "Samples per pixel")->check(CLI::Range(1, 1 << 20));
   cmd->add_option("--width", args->width, "Image width in pixels")->check(CLI::Range(1, 32768));
   cmd->add_option("--height", args->height, "Image height in pixels")->check(CLI::Range(1, 32768));
-  cmd->add_option("--max-depth", args->max_depth, "Maximum specular bounces (default 8)")->check(CLI::Range(0, 100000));
+  cmd->add_option("--max-depth", args->max_depth, "Maximum reflection and refraction bounces, delta or glossy (default 8)")->check(CLI::Range(0, 100000));
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--seed", args->seed, "Random seed");
   cmd->add_option("--exposure", args->exposure, "Exposure in stops for PNG/JPEG output");

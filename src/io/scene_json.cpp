@@ -125,9 +125,9 @@ struct Parser {
       } else {
         mat.albedo = m.get_color("albedo", mat.albedo);
       }
-      mat.specular = m.get_color("specular", mat.specular);
-      mat.exponent = float(m.get_number("exponent", 0.0));
-      if (mat.exponent < 0.0f) m.fail("exponent", "must be >= 0");
+      mat.highlight = m.get_color("specular", mat.highlight);
+      mat.highlight_exponent = float(m.get_number("exponent", 0.0));
+      if (mat.highlight_exponent < 0.0f) m.fail("exponent", "must be >= 0");
       mat.back_face = m.get_bool("two_sided", true) ? BackFace::Shade : BackFace::Black;
       mat.emission = m.get_color("emission", mat.emission);
       m.check_unused({"type", "albedo", "specular", "exponent", "ambient", "two_sided", "emission"});

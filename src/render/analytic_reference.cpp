@@ -43,7 +43,7 @@ std::optional<Image> analytic_reference(const Scene& scene, std::string& why_not
     const Material& m = scene.materials[s.material];
     if (m.emits()) continue;
     ++receivers;
-    if (m.kind != MaterialKind::Diffuse || m.albedo_texture >= 0 || m.normal_texture >= 0 || max_component(m.specular) > 0.0f ||
+    if (m.kind != MaterialKind::Diffuse || m.albedo_texture >= 0 || m.normal_texture >= 0 || max_component(m.highlight) > 0.0f ||
         max_component(m.ambient) > 0.0f) {
       return why_not = "material \"" + m.name + "\" is not a plain diffuse one", std::nullopt;
     }

@@ -48,8 +48,8 @@ Bsdf make_bsdf(const Material& m, const ShadingPoint& sp, const std::vector<Text
     case MaterialKind::Diffuse: {
       DiffuseBsdf b;
       b.albedo = m.albedo * Rgb(sp.si.color) * Rgb(texel(textures, m.albedo_texture, sp.si.uv_of(m.albedo_uv)));
-      b.highlight = m.specular;
-      b.exponent = m.exponent;
+      b.highlight = m.highlight;
+      b.exponent = m.highlight_exponent;
       return b;
     }
     case MaterialKind::Mirror: return ConductorBsdf{m.reflectance, ggx_alpha(m.roughness)};

@@ -166,7 +166,9 @@ TEST(GltfAssets, EveryModelMirroredAsAWholeRendersItsMirrorImage) {
     ++compared;
   }
   set_warnings_enabled(true);
-  if (!only) EXPECT_GT(compared, 20);  // of 28 (2 with BLEND materials)
+  if (!only) {
+    EXPECT_GT(compared, 20);  // of 28 (2 with BLEND materials)
+  }
 }
 
 }  // namespace

@@ -169,13 +169,13 @@ TEST(EnvironmentLight, SampledDirectionsFollowThePdfAndWeightsAreRadianceOverPdf
     EXPECT_TRUE(r.passed()) << r.report;
   }
   // a constant environment samples the sphere uniformly
-  const EnvironmentLight flat{Rgb(2.0f)};
+  const EnvironmentLight flat{Rgb(2.0f), nullptr};
   EXPECT_NEAR(pdf_direction(flat, Vec3(0, 0, 1)), 1.0 / (4.0 * M_PI), 1e-7);
 }
 
 TEST(EnvironmentLight, PowerIsPiRSquaredTimesTheIntegratedRadiance) {
   // a constant L: pi r^2 4 pi L; an image of the same constant gives the same figure
-  EnvironmentLight c{Rgb(2.0f)};
+  EnvironmentLight c{Rgb(2.0f), nullptr};
   c.scene_radius = 3.0f;
   EXPECT_NEAR(power(c), M_PI * 9.0 * 4.0 * M_PI * 2.0, 1e-3);
   EnvironmentLight i = c;

@@ -128,7 +128,9 @@ TEST(Stability, RaysAtSharedEdgesAndVerticesNeverPassThrough) {
     }
     std::printf("case 7: %s traversal: %d misses of %d rays aimed at shared edges and vertices\n", robust ? "robust" : "default",
                 misses, rays);
-    if (robust) EXPECT_EQ(misses, 0);
+    if (robust) {
+      EXPECT_EQ(misses, 0);
+    }
     EXPECT_LE(misses, 10);
   }
 }

@@ -44,9 +44,9 @@ struct Material {
   Rgb albedo{0.8f};
   int32_t albedo_texture = -1;  // index into Scene::textures, -1 = none
   UvMapping albedo_uv;          // each texture slot's uv set and transform (albedo_uv also for coverage)
-  // diffuse highlight
-  Rgb specular{0.0f};
-  float exponent = 0.0f;
+  // diffuse: a normalised Blinn-Phong highlight (the native file's "specular" and "exponent" keys)
+  Rgb highlight{0.0f};
+  float highlight_exponent = 0.0f;
   // mirror
   Rgb reflectance{1.0f};
   // dielectric, Pbr transmission

@@ -280,7 +280,7 @@ Command add_bench_command(CLI::App& app) {
   cmd->add_option("--repeat", args->repeat, "Timed runs per configuration (median, min-max; default 3)")->check(CLI::Range(1, 1000));
   cmd->add_option("--width", args->width, "Image width (default: the scene's)")->check(CLI::Range(1, 32768));
   cmd->add_option("--height", args->height, "Image height (default: the scene's)")->check(CLI::Range(1, 32768));
-  cmd->add_option("--max-depth", args->max_depth, "Maximum specular bounces")->check(CLI::Range(0, 100000));
+  cmd->add_option("--max-depth", args->max_depth, "Maximum reflection and refraction bounces")->check(CLI::Range(0, 100000));
   cmd->add_option("--reference-spp", args->reference_spp, "Samples per pixel of rendered references (default 1024)")
       ->check(CLI::Range(1, 1 << 20));
   cmd->add_option("--cache", args->cache, "Folder of cached references (default $XDG_CACHE_HOME/lancer/references)");
