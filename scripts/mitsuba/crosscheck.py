@@ -41,6 +41,21 @@ SCENES = {
 }
 
 
+# the scripts a reference depends on (its cache key)
+REFERENCE_SOURCES = ["reference.py", "mitsuba_env.py", "lancer_to_mitsuba.py", "lancer_integrator.py",
+                     "lancer_bsdfs.py", "lancer_emitters.py"]
+FEATURE_SCENES = ["features-uv", "features-lights", "features-glass"]  # scripts/mitsuba/scenes: converter coverage
+
+
+def scene_path(entry):
+    """A scene of the table above, a feature scene, or a path to a lancer JSON scene."""
+    if entry.endswith(".json"):
+        return os.path.abspath(entry)
+    if entry in FEATURE_SCENES:
+        return os.path.join(HERE, "scenes", entry + ".json")
+    return os.path.join(ROOT, "scenes", SCENES.get(entry, {}).get("scene", entry) + ".json")
+
+
 def sha_file(path, h=None):
     h = h or hashlib.sha256()
     with open(path, "rb") as f:
@@ -161,9 +176,10 @@ def student_t_p(t, nu):
     return 1.0 - front * _beta_cf(b, a, 1.0 - x) / b
 
 
-# a block mean difference this small relative to the means is below the rounding error of a
-# float32 sum of the samples (lancer's film accumulates in float32): not evidence of bias
-FLOAT_PRECISION = 2.0 ** -20
+def float_precision(n):
+    """The relative rounding bound of a float32 sum of n samples, gamma_n ~ n 2^-24 (lancer's film
+    sums in float32): a block mean difference this small is not evidence of bias."""
+    return max(n, 16) * 2.0 ** -24
 
 
 def block_stats(test, ref, n_test, n_ref, alpha, block=8):
@@ -193,7 +209,7 @@ def block_stats(test, ref, n_test, n_ref, alpha, block=8):
                     nu1, nu2 = n * (n_test - 1.0), n * (n_ref - 1.0)
                     nu = (v1 + v2) ** 2 / (v1 * v1 / nu1 + v2 * v2 / nu2)
                     reject = student_t_p(t, nu) < alpha
-                at_float = abs(m1 - m2) <= FLOAT_PRECISION * max(abs(m1), abs(m2))
+                at_float = abs(m1 - m2) <= float_precision(n_test) * max(abs(m1), abs(m2))
                 reject, at_float = bool(reject), bool(at_float)
                 out["rejected"] += int(reject)
                 out["float_tests"] += int(at_float)
@@ -211,7 +227,8 @@ def run(cmd, **kw):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--scenes", default=",".join(SCENES), help="comma-separated (default: %(default)s)")
+    ap.add_argument("--scenes", default=",".join(list(SCENES) + FEATURE_SCENES),
+                    help="comma-separated names or paths of .json scenes (default: %(default)s)")
     ap.add_argument("--spp", type=int, help="lancer samples per pixel (default: per scene)")
     ap.add_argument("--mitsuba-spp", type=int, help="Mitsuba samples per pass (default 64)")
     ap.add_argument("--passes", type=int, help="Mitsuba passes (default: per scene)")
@@ -227,27 +244,26 @@ def main():
     a = ap.parse_args()
     names = [s for s in a.scenes.split(",") if s]
     for n in names:
-        file = SCENES.get(n, {}).get("scene", n)
-        if not os.path.isfile(os.path.join(ROOT, "scenes", file + ".json")):
-            ap.error("no scene scenes/%s.json" % file)
+        if not os.path.isfile(scene_path(n)):
+            ap.error("no scene %s" % scene_path(n))
     if not os.access(a.lancer, os.X_OK):
         ap.error("no lancer binary at %s (build it first: scripts/build)" % a.lancer)
 
     import mitsuba_env
     mi = mitsuba_env.load("scalar_rgb", a.peer, plugins=False)  # to read EXRs; reference.py renders
     sources = hashlib.sha256()
-    for f in sorted(os.listdir(HERE)):
-        if f.endswith(".py"):
-            sha_file(os.path.join(HERE, f), sources)
+    for f in REFERENCE_SOURCES:
+        sha_file(os.path.join(HERE, f), sources)
     os.makedirs(a.out, exist_ok=True)
     os.makedirs(a.cache, exist_ok=True)
     results = []
-    for name in names:
-        cfg = dict(SCENES.get(name, {"spp": 256, "mitsuba_spp": 64, "passes": 32}))
+    for entry in names:
+        name = os.path.splitext(os.path.basename(entry))[0]
+        cfg = dict(SCENES.get(entry, {"spp": 256, "mitsuba_spp": 64, "passes": 32}))
         spp = a.spp or cfg["spp"]
         m_spp = a.mitsuba_spp or cfg["mitsuba_spp"]
         passes = a.passes or cfg["passes"]
-        src = os.path.join(ROOT, "scenes", cfg.get("scene", name) + ".json")
+        src = scene_path(entry)
         path, sj = variant_scene(src, cfg.get("variant"), os.path.join(a.out, "scenes"), name + "-variant")
         width, height = image_size(sj, a.width)
         row = {"scene": name, "variant": cfg.get("variant"), "width": width, "height": height, "lancer_spp": spp,

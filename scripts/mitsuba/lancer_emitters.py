@@ -70,8 +70,13 @@ class TwoSidedArea(mi.Emitter):
         return dr.select(mi.Bool(active), self.radiance, 0.0)
 
     def sample_direction(self, it, sample, active=True):
-        ds = self.get_shape().sample_direction(it, sample, active)
+        shape = self.get_shape()
+        ds = shape.sample_direction(it, sample, active)
         ok = mi.Bool(active) & (ds.pdf > 0.0) & (dr.abs(dr.dot(ds.d, ds.n)) > 0.0)
+        # from a point on the shape itself, Mitsuba's sphere may return that very point (a
+        # direction of no meaning): the one-sided `area` emitter's cos test drops it, so must we
+        extent = dr.norm(shape.bbox().extents())
+        ok &= ds.dist > 1e-5 * extent
         return ds, dr.select(ok, self.radiance / ds.pdf, 0.0)
 
     def pdf_direction(self, it, ds, active=True):
