@@ -78,9 +78,11 @@ gtest_discover_tests(lancer_stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABE
 add_test(NAME farm.slurm_tiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_test.sh $<TARGET_FILE:lancer> ${CMAKE_SOURCE_DIR})
 set_tests_properties(farm.slurm_tiles PROPERTIES LABELS farm SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 
-# Optional: lancer against Mitsuba 3 with Welch's t-test (docs/mitsuba-crosscheck.md; about an hour
-# on 2 cores with empty caches). Label mitsuba, left out of the release preset's default run:
-# `ctest --preset mitsuba`. Skips (77) without a Mitsuba venv.
+# Optional: lancer against Mitsuba 3 with Welch's t-test, and the checks of the cross-check itself
+# (docs/mitsuba-crosscheck.md; about an hour on 2 cores with empty caches). Label mitsuba, left out
+# of the release preset's default run: `ctest --preset mitsuba`. Skip (77) without a Mitsuba venv.
 add_test(NAME mitsuba.crosscheck
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/mitsuba-crosscheck --lancer $<TARGET_FILE:lancer> --out ${CMAKE_BINARY_DIR}/mitsuba-crosscheck)
 set_tests_properties(mitsuba.crosscheck PROPERTIES LABELS mitsuba SKIP_RETURN_CODE 77 TIMEOUT 14400 RUN_SERIAL TRUE)
+add_test(NAME mitsuba.validate COMMAND ${CMAKE_SOURCE_DIR}/scripts/mitsuba-crosscheck --validate)
+set_tests_properties(mitsuba.validate PROPERTIES LABELS mitsuba SKIP_RETURN_CODE 77 TIMEOUT 1800 RUN_SERIAL TRUE)

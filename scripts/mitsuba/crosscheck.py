@@ -24,21 +24,23 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
 
-# per scene: lancer samples per pixel, Mitsuba samples per pass and passes (minutes each on 2 cores),
-# and a variant when Mitsuba cannot express the scene as it is (dof: round aperture)
+# per scene: lancer samples per pixel, Mitsuba samples per pass and passes, and a variant when
+# Mitsuba cannot express the scene as it is (dof: round aperture). The counts balance the two
+# renderers' share of the variance against their time (a few minutes each on 2 cores).
 SCENES = {
-    "cornell": {"spp": 1024, "mitsuba_spp": 64, "passes": 64},
-    "cornell-area": {"spp": 512, "mitsuba_spp": 64, "passes": 64},
-    "whitted": {"spp": 512, "mitsuba_spp": 64, "passes": 64},
-    "penumbra": {"spp": 256, "mitsuba_spp": 64, "passes": 64},
-    "glossy": {"spp": 256, "mitsuba_spp": 64, "passes": 128},
-    "dof": {"spp": 512, "mitsuba_spp": 64, "passes": 64, "variant": {"camera": {"blades": 0}}},
+    "cornell": {"spp": 2048, "mitsuba_spp": 64, "passes": 64},
+    "cornell-area": {"spp": 1024, "mitsuba_spp": 64, "passes": 64},
+    "whitted": {"spp": 1024, "mitsuba_spp": 64, "passes": 64},
+    "penumbra": {"spp": 1024, "mitsuba_spp": 64, "passes": 64},
+    "glossy": {"spp": 1024, "mitsuba_spp": 64, "passes": 64},
+    "dof": {"spp": 2048, "mitsuba_spp": 64, "passes": 64, "variant": {"camera": {"blades": 0}}},
     # the knot's triangles are wound against its vertex normals (issue 14, item L); the variant
     # reverses them, so that both renderers see the same sides
-    "knot": {"spp": 256, "mitsuba_spp": 64, "passes": 32},
-    "knot-consistent": {"scene": "knot", "spp": 256, "mitsuba_spp": 64, "passes": 32,
+    "knot": {"spp": 1024, "mitsuba_spp": 64, "passes": 32},
+    "knot-consistent": {"scene": "knot", "spp": 1024, "mitsuba_spp": 64, "passes": 32,
                         "variant": {"flip_winding": True}},
 }
+DEFAULT = {"spp": 512, "mitsuba_spp": 64, "passes": 32}  # feature scenes and other files
 
 
 # the scripts a reference depends on (its cache key)
@@ -186,6 +188,8 @@ def block_stats(test, ref, n_test, n_ref, alpha, block=8):
     """lancer's block test (src/compare/welch_test.cpp) again, to tell which rejections are
     differences at float precision; and a map of the rejections per channel."""
     out = {"tests": 0, "rejected": 0, "float_tests": 0, "float_rejected": 0}
+    resolution = []  # per block: the relative difference the test rejects at alpha (normal approx.)
+    z_alpha = {0.01: 2.576, 0.05: 1.960, 0.001: 3.291}.get(alpha, 2.576)
     maps = {}
     for ch in ("R", "G", "B"):
         h, w = test[ch].shape
@@ -202,6 +206,8 @@ def block_stats(test, ref, n_test, n_ref, alpha, block=8):
                     row += "?"
                     continue
                 out["tests"] += 1
+                if v1 + v2 > 0.0 and abs(m2) > 0.0:
+                    resolution.append(z_alpha * math.sqrt(v1 + v2) / abs(m2))
                 if v1 + v2 <= 0.0:
                     reject = m1 != m2
                 else:
@@ -217,6 +223,7 @@ def block_stats(test, ref, n_test, n_ref, alpha, block=8):
                 row += ("f" if at_float else "X") if reject else ("." if v1 + v2 <= 0.0 else " ")
             rows.append(row)
         maps[ch] = rows
+    out["resolution"] = float(np.median(resolution)) if resolution else 0.0
     return out, maps
 
 
@@ -232,8 +239,11 @@ def main():
     ap.add_argument("--spp", type=int, help="lancer samples per pixel (default: per scene)")
     ap.add_argument("--mitsuba-spp", type=int, help="Mitsuba samples per pass (default 64)")
     ap.add_argument("--passes", type=int, help="Mitsuba passes (default: per scene)")
+    ap.add_argument("--quick", type=int, default=1, metavar="Q",
+                    help="divide the default sample counts by Q (a rough check: --quick 8 is ~8 times faster)")
     ap.add_argument("--width", type=int, default=128, help="image width; the height keeps the scene's aspect")
     ap.add_argument("--seed", type=int, default=1, help="lancer's seed")
+    ap.add_argument("--lancer-args", default="", help="more `lancer render` options, e.g. \"--sampler independent\"")
     ap.add_argument("--lancer", default=os.path.join(ROOT, "build", "release", "lancer"))
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "mitsuba-crosscheck"))
     ap.add_argument("--cache", default=os.path.join(os.path.expanduser("~"), ".cache", "lancer", "mitsuba-references"))
@@ -259,14 +269,15 @@ def main():
     results = []
     for entry in names:
         name = os.path.splitext(os.path.basename(entry))[0]
-        cfg = dict(SCENES.get(entry, {"spp": 256, "mitsuba_spp": 64, "passes": 32}))
-        spp = a.spp or cfg["spp"]
+        cfg = dict(SCENES.get(entry, DEFAULT))
+        spp = a.spp or max(16, cfg["spp"] // a.quick)
         m_spp = a.mitsuba_spp or cfg["mitsuba_spp"]
-        passes = a.passes or cfg["passes"]
+        passes = a.passes or max(2, cfg["passes"] // a.quick)
         src = scene_path(entry)
         path, sj = variant_scene(src, cfg.get("variant"), os.path.join(a.out, "scenes"), name + "-variant")
         width, height = image_size(sj, a.width)
         row = {"scene": name, "variant": cfg.get("variant"), "width": width, "height": height, "lancer_spp": spp,
+               "lancer_args": cfg.get("lancer_args", []) + a.lancer_args.split(),
                "mitsuba_spp": m_spp * passes}
 
         # the Mitsuba reference, cached
@@ -305,7 +316,8 @@ def main():
         test = os.path.join(a.out, name + "-lancer.exr")
         t0 = time.perf_counter()
         r = run([a.lancer, "render", path, "--width", str(width), "--height", str(height), "--spp", str(spp),
-                 "--seed", str(a.seed), "--variance", "--progress", "none", "-o", test])
+                 "--seed", str(a.seed), "--variance", "--progress", "none", "-o", test]
+                + cfg.get("lancer_args", []) + a.lancer_args.split())
         if r.returncode != 0:
             sys.exit("lancer render failed for %s:\n%s" % (name, r.stderr[-4000:]))
         row["lancer_seconds"] = round(time.perf_counter() - t0, 1)
@@ -328,6 +340,7 @@ def main():
             print("%s: note: %d rejections here, %d by lancer compare" % (name, stats["rejected"], na["rejected"]),
                   file=sys.stderr)
         row["float_rejected"] = stats["float_rejected"]
+        row["resolution"] = stats["resolution"]
         # the decision again without the blocks whose means agree to float precision
         n = stats["tests"] - stats["float_tests"]
         row["rejected_above_float"] = stats["rejected"] - stats["float_rejected"]
@@ -352,17 +365,17 @@ def main():
 
 def markdown(results, a):
     out = ["| scene | image | lancer spp | Mitsuba spp | blocks rejected (lancer compare) | binomial decision | "
-           "of them at float precision | decision without those | relMSE | mean ratio R, G, B |",
-           "|---|---|---|---|---|---|---|---|---|---|"]
+           "of them at float precision | decision without those | resolution | relMSE | mean ratio R, G, B |",
+           "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         if "tests" not in r:
-            out.append("| %s | | | | %s | | | | | |" % (r["scene"], r["status"]))
+            out.append("| %s | | | | %s | | | | | | |" % (r["scene"], r["status"]))
             continue
         name = r["scene"] + (" (variant)" if r.get("variant") else "")
-        out.append("| %s | %dx%d | %d | %d | %d of %d (fails at %d) | %s | %d | %d (fails at %d): %s | %.2e | %s |" % (
+        out.append("| %s | %dx%d | %d | %d | %d of %d (fails at %d) | %s | %d | %d (fails at %d): %s | %.1e | %.2e | %s |" % (
             name, r["width"], r["height"], r["lancer_spp"], r["mitsuba_spp"], r["rejected"], r["tests"], r["critical"],
             "pass" if r["lancer_passed"] else "**fail**", r["float_rejected"], r["rejected_above_float"],
-            r["critical_above_float"], "pass" if r["above_float_passed"] else "**fail**", r["relmse"],
+            r["critical_above_float"], "pass" if r["above_float_passed"] else "**fail**", r["resolution"], r["relmse"],
             ", ".join("%.4f" % x for x in r["mean_ratio"])))
     out.append("")
     out.append("alpha = %g, 8x8 blocks, lancer seed %d; Mitsuba 3 %s, integrator lancer_whitted." % (
