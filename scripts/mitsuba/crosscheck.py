@@ -39,6 +39,10 @@ SCENES = {
     "knot": {"spp": 1024, "mitsuba_spp": 64, "passes": 32},
     "knot-consistent": {"scene": "knot", "spp": 1024, "mitsuba_spp": 64, "passes": 32,
                         "variant": {"flip_winding": True}},
+    # the same scene turned as a whole: the image must not change (issue 14, item A: lancer drops
+    # the area light of a rectangle whose rotated corners miss its exact-rectangle test)
+    "penumbra-rotated": {"scene": "penumbra", "spp": 1024, "mitsuba_spp": 64, "passes": 64,
+                         "variant": {"rotate_y": 30}},
 }
 DEFAULT = {"spp": 512, "mitsuba_spp": 64, "passes": 32}  # feature scenes and other files
 
@@ -46,7 +50,7 @@ DEFAULT = {"spp": 512, "mitsuba_spp": 64, "passes": 32}  # feature scenes and ot
 # the scripts a reference depends on (its cache key)
 REFERENCE_SOURCES = ["reference.py", "mitsuba_env.py", "lancer_to_mitsuba.py", "lancer_integrator.py",
                      "lancer_bsdfs.py", "lancer_emitters.py"]
-FEATURE_SCENES = ["features-uv", "features-lights", "features-glass"]  # scripts/mitsuba/scenes: converter coverage
+FEATURE_SCENES = ["features-uv", "features-lights", "features-glass", "features-pane"]  # scripts/mitsuba/scenes: converter coverage
 
 
 def scene_path(entry):
@@ -91,6 +95,31 @@ def flipped_obj(src, out_dir):
     return path
 
 
+def rotate_scene_y(j, degrees):
+    """Turns the whole scene by `degrees` about the y axis, written out as a person would: the
+    coordinates of cameras, lights, quads, spheres and disks rotated and rounded to 4 decimals;
+    boxes and meshes get a rotation appended to their transform."""
+    t = math.radians(degrees)
+    c, s = math.cos(t), math.sin(t)
+    rot = lambda v: [round(c * v[0] + s * v[2], 4), round(v[1], 4), round(-s * v[0] + c * v[2], 4)]
+    turn = {"rotate": {"axis": [0, 1, 0], "degrees": degrees}}
+    cam = j["camera"]
+    for k in ("position", "look_at", "up"):
+        if k in cam:
+            cam[k] = rot(cam[k])
+    for obj in j.get("shapes", []) + j.get("lights", []):
+        kind = obj["type"]
+        if "transform" in obj or kind in ("box", "mesh"):
+            t0 = obj.get("transform")
+            obj["transform"] = ([] if t0 is None else t0 if isinstance(t0, list) else [t0]) + [turn]
+            continue
+        if kind == "quad":
+            obj["vertices"] = [rot(v) for v in obj["vertices"]]
+        for k in ("position", "look_at", "direction", "center", "normal"):
+            if k in obj:
+                obj[k] = rot(obj[k])
+
+
 def variant_scene(src, variant, out_dir, name):
     """A copy of scene src with `variant` applied (paths made absolute), under out_dir: its keys
     are merged into the scene's objects, except "flip_winding" (reverse the faces of OBJ files)."""
@@ -100,8 +129,10 @@ def variant_scene(src, variant, out_dir, name):
         return src, j
     base = os.path.dirname(os.path.abspath(src))
     for key, value in variant.items():
-        if key != "flip_winding":
+        if key not in ("flip_winding", "rotate_y"):
             j[key] = dict(j.get(key, {}), **value)
+    if "rotate_y" in variant:
+        rotate_scene_y(j, variant["rotate_y"])
     for s in j.get("shapes", []):
         if "file" in s:
             s["file"] = os.path.normpath(os.path.join(base, s["file"]))

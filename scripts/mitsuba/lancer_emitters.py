@@ -73,10 +73,12 @@ class TwoSidedArea(mi.Emitter):
         shape = self.get_shape()
         ds = shape.sample_direction(it, sample, active)
         ok = mi.Bool(active) & (ds.pdf > 0.0) & (dr.abs(dr.dot(ds.d, ds.n)) > 0.0)
-        # from a point on the shape itself, Mitsuba's sphere may return that very point (a
-        # direction of no meaning): the one-sided `area` emitter's cos test drops it, so must we
-        extent = dr.norm(shape.bbox().extents())
-        ok &= ds.dist > 1e-5 * extent
+        # from a point on the shape itself, Mitsuba's sphere returns points next to it with
+        # directions of no meaning (the one-sided `area` emitter's cos test drops most of them): a
+        # sphere or disk cannot light itself, and no sample may be the reference point
+        if not shape.is_mesh() and isinstance(it, mi.SurfaceInteraction3f):
+            ok &= it.shape != mi.ShapePtr(shape)
+        ok &= ds.dist > 1e-5 * dr.norm(shape.bbox().extents())
         return ds, dr.select(ok, self.radiance / ds.pdf, 0.0)
 
     def pdf_direction(self, it, ds, active=True):

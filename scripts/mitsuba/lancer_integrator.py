@@ -46,6 +46,9 @@ class LancerWhitted(mi.SamplingIntegrator):
         # glass, the mirror's reflectance, lobe weights / glossy_samples) is below min_weight
         self.min_weight = float(props.get("min_weight", 1e-4))
         self.glossy_samples = int(props.get("glossy_samples", 4))
+        # Mitsuba scales radiance by 1/eta^2 where it refracts (so does pbrt-v4; lancer is to follow,
+        # issue 14, item I); false undoes it, for lancer's old convention
+        self.eta_scaling = bool(props.get("eta_scaling", True))
         self.background = mi.Color3f(float(props.get("background_r", 0.0)), float(props.get("background_g", 0.0)),
                                      float(props.get("background_b", 0.0)))
 
@@ -93,8 +96,11 @@ class LancerWhitted(mi.SamplingIntegrator):
             _, _, sigma_t = cur_medium.get_scattering_coefficients(mei, active)
             absorbs = active & (dr.max(sigma_t) > 0.0)
             if absorbs:
-                beta *= dr.exp(-sigma_t * si.t)
-                split_weight *= dr.exp(-sigma_t * si.t)
+                # a ray that leaves the scene inside a medium (an open surface) travels an infinite
+                # distance: nothing is left where sigma > 0, everything where sigma = 0 (not 0 * inf)
+                tr = dr.select(sigma_t > 0.0, dr.exp(-sigma_t * si.t), 1.0)
+                beta *= tr
+                split_weight *= tr
 
             # escaping rays: the background (and an environment light, when there is one)
             miss = active & ~si.is_valid()
@@ -130,11 +136,12 @@ class LancerWhitted(mi.SamplingIntegrator):
             go &= _has_any(bs.sampled_type, _SCATTER)
             go &= dr.max(weight) > 0.0
             passes = mi.has_flag(bs.sampled_type, mi.BSDFFlags.Null)  # an interface that changes no medium
-            beta *= dr.select(go, weight, 0.0)
-            # lancer's weight for this ray: the chosen branch's share, without the 1/eta^2 of refraction
+            unscaled = weight * dr.square(bs.eta)  # without the 1/eta^2 of refraction
+            beta *= dr.select(go, weight if self.eta_scaling else unscaled, 0.0)
+            # lancer's weight for this ray: the chosen branch's share (lancer does not scale by eta)
             glossy = mi.has_flag(bs.sampled_type, mi.BSDFFlags.Glossy)
             k = dr.select(glossy & ~split, float(self.glossy_samples), 1.0)
-            share = dr.select(glossy, weight / k, weight * bs.pdf) * dr.square(bs.eta)
+            share = dr.select(glossy, unscaled / k, unscaled * bs.pdf)
             split_weight *= dr.select(go, share, 0.0)
             split |= go & glossy
             go &= dr.max(split_weight) >= self.min_weight

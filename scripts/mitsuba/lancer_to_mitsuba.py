@@ -131,7 +131,7 @@ def _m4(m):
 
 class Converter:
     def __init__(self, path, width=None, height=None, spp=None, seed=None, max_depth=None,
-                 light_samples=None, round_aperture=False, min_weight=1e-4):
+                 light_samples=None, round_aperture=False, min_weight=1e-4, eta_scaling=True):
         self.path = path
         self.base = os.path.dirname(os.path.abspath(path))
         with open(path) as f:
@@ -152,6 +152,7 @@ class Converter:
         self.light_samples = int(light_samples or r.get("light_samples", 1))
         self.round_aperture = round_aperture
         self.min_weight = float(min_weight)  # lancer's IntegratorOptions::min_weight
+        self.eta_scaling = bool(eta_scaling)  # radiance scaled by 1/eta^2 on refraction
         self.notes = []
         self.d = {"type": "scene"}
         self.objs = {}        # OBJ file -> (positions, indices, normals, uvs)
@@ -188,6 +189,7 @@ class Converter:
         self.d["integrator"] = {"type": "lancer_whitted", "max_depth": self.max_depth,
                                 "light_samples": self.light_samples,
                                 "glossy_samples": int(r.get("glossy_samples", 4)), "min_weight": self.min_weight,
+                                "eta_scaling": self.eta_scaling,
                                 "background_r": self.background[0], "background_g": self.background[1],
                                 "background_b": self.background[2]}
 
@@ -588,8 +590,6 @@ class Converter:
                     self.disk(key, _vec3(l.get("center"), [0, 0, 0]), _vec3(l.get("normal"), [0, -1, 0]),
                               float(l.get("radius", 1.0)), m, where, bsdf_for, emitter)
                 else:
-                    if two:
-                        self.fail(where + ".two_sided", "a sphere light is seen from outside only")
                     self.sphere(key, _vec3(l.get("center"), [0, 0, 0]), float(l.get("radius", 1.0)), m, where, bsdf_for,
                                 emitter)
             else:

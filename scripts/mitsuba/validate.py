@@ -167,6 +167,29 @@ def closed_forms(mi, folder, spp):
         z_check("closed form: rectangle light, %s (Lambert)" % label, z, ratio)
 
 
+def sphere_emitter(mi, folder, spp):
+    """An emissive diffuse sphere (two-sided emission, lancer's default) over a plane: the plane
+    gets E = pi L r^2 cos / d^2 (the sphere is above every point's horizon), the sphere shows L."""
+    import lancer_to_mitsuba as l2m
+    center, r, emit = np.array([0.2, 0.8, -0.3]), 0.35, np.array([1.0, 2.0, 3.0])
+    sc = plane_scene([])
+    sc["materials"]["glow"] = {"type": "diffuse", "albedo": 0.5, "emission": emit.tolist()}
+    sc["shapes"].append({"type": "sphere", "material": "glow", "center": center.tolist(), "radius": r})
+    d, _ = l2m.convert(write_scene(folder, "glow", sc), spp=spp)
+    L, p, n, valid, shape = samples(mi, mi.load_dict(d), spp, 5)
+    on_sphere = valid & (np.abs(np.linalg.norm(p - center, axis=1) - r) < 1e-4)
+    to = center - p
+    d2 = np.sum(to * to, axis=1)
+    cos = np.clip(np.sum(n * to, axis=1) / np.sqrt(d2), 0, None)
+    expected = np.outer(np.where(valid & ~on_sphere, 0.5 / math.pi * math.pi * r * r * cos / d2, 0.0), emit)
+    expected[on_sphere] = emit
+    err = np.abs(L[on_sphere] - expected[on_sphere]).max()
+    check("closed form: an emissive sphere shows its radiance, no more", err < 1e-5,
+          "max error %.1e over %d samples" % (err, int(on_sphere.sum())))
+    z, stats = zscores(L, expected, shape, spp)
+    z_check("closed form: plane lit by an emissive sphere (pi L r^2 cos/d^2)", z, stats)
+
+
 def direct_against_mitsuba(mi, folder, spp):
     import lancer_to_mitsuba as l2m
     sc = {"format": "lancer-scene/1",
@@ -246,6 +269,7 @@ def main():
     mi = mitsuba_env.load(a.variant, a.peer)
     with tempfile.TemporaryDirectory() as folder:
         closed_forms(mi, folder, a.spp)
+        sphere_emitter(mi, folder, a.spp)
         direct_against_mitsuba(mi, folder, a.spp)
     if not a.skip_chi2:
         bsdf_checks(mi)
