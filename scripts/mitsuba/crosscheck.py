@@ -282,6 +282,8 @@ def main():
     ap.add_argument("--peer", default=os.path.normpath(os.path.join(ROOT, "..", "shared", "peers", "mitsuba")))
     ap.add_argument("--variant", default="llvm_ad_rgb")
     ap.add_argument("--alpha", type=float, default=0.01)
+    ap.add_argument("--no-render", action="store_true",
+                    help="compare the lancer images already in --out with the cached references (no rendering)")
     a = ap.parse_args()
     names = [s for s in a.scenes.split(",") if s]
     for n in names:
@@ -321,6 +323,8 @@ def main():
         key.update(sources.digest())
         ref = os.path.join(a.cache, "%s-%s.exr" % (name, key.hexdigest()[:16]))
         t0 = time.perf_counter()
+        if a.no_render and not os.path.isfile(ref):
+            sys.exit("--no-render: no cached reference %s for %s" % (ref, name))
         if a.no_cache or not os.path.isfile(ref):
             cmd = [sys.executable, os.path.join(HERE, "reference.py"), path, "--out", ref, "--width", str(width),
                    "--height", str(height), "--spp", str(m_spp), "--passes", str(passes), "--variant", a.variant,
@@ -346,12 +350,17 @@ def main():
         # lancer
         test = os.path.join(a.out, name + "-lancer.exr")
         t0 = time.perf_counter()
-        r = run([a.lancer, "render", path, "--width", str(width), "--height", str(height), "--spp", str(spp),
-                 "--seed", str(a.seed), "--variance", "--progress", "none", "-o", test]
-                + cfg.get("lancer_args", []) + a.lancer_args.split())
+        if a.no_render:
+            if not os.path.isfile(test):
+                sys.exit("--no-render: no lancer image %s" % test)
+            r = subprocess.CompletedProcess([], 0, "", "")
+        else:
+            r = run([a.lancer, "render", path, "--width", str(width), "--height", str(height), "--spp", str(spp),
+                     "--seed", str(a.seed), "--variance", "--progress", "none", "-o", test]
+                    + cfg.get("lancer_args", []) + a.lancer_args.split())
         if r.returncode != 0:
             sys.exit("lancer render failed for %s:\n%s" % (name, r.stderr[-4000:]))
-        row["lancer_seconds"] = round(time.perf_counter() - t0, 1)
+        row["lancer_seconds"] = "reused" if a.no_render else round(time.perf_counter() - t0, 1)
         row["ref"] = ref
         row["test"] = test
 
@@ -366,6 +375,15 @@ def main():
                     "lancer_passed": na["passed"], "relmse": c["overall"]["relmse"]})
         ti, re_ = read_exr(mi, test), read_exr(mi, ref)
         row["mean_ratio"] = [float(ti[ch].mean() / re_[ch].mean()) for ch in ("R", "G", "B")]
+        # the image means against their standard error: a global bias far below one block's
+        # resolution (pixels equal to float precision left out: they carry no information)
+        row["mean_z"] = []
+        for ch in ("R", "G", "B"):
+            ok = np.isfinite(ti[ch]) & np.isfinite(re_[ch])
+            ok &= np.abs(ti[ch] - re_[ch]) > float_precision(spp) * np.maximum(np.abs(ti[ch]), np.abs(re_[ch]))
+            var = (ti["variance." + ch][ok] + re_["variance." + ch][ok]).sum()
+            diff = (ti[ch][ok] - re_[ch][ok]).sum()
+            row["mean_z"].append(float(diff / math.sqrt(var)) if var > 0 else (0.0 if diff == 0 else float("inf")))
         stats, maps = block_stats(ti, re_, spp, m_spp * passes, a.alpha)
         if stats["rejected"] != na["rejected"]:
             print("%s: note: %d rejections here, %d by lancer compare" % (name, stats["rejected"], na["rejected"]),
@@ -381,9 +399,10 @@ def main():
                          "no bias above float precision" if row["above_float_passed"] else "BIAS")
         row["maps"] = maps
         results.append(row)
-        print("%-13s %s: %d of %d blocks rejected (fails at %d), relMSE %.2e, mean ratio %s" % (
+        print("%-13s %s: %d of %d blocks rejected (fails at %d), relMSE %.2e, mean ratio %s (z %s)" % (
             name, row["status"], na["rejected"], na["tests"], na["critical"], row["relmse"],
-            " ".join("%.4f" % x for x in row["mean_ratio"])), file=sys.stderr)
+            " ".join("%.4f" % x for x in row["mean_ratio"]), " ".join("%.1f" % z for z in row["mean_z"])),
+            file=sys.stderr)
 
     md = markdown(results, a)
     print(md)
@@ -396,7 +415,7 @@ def main():
 
 def markdown(results, a):
     out = ["| scene | image | lancer spp | Mitsuba spp | blocks rejected (lancer compare) | binomial decision | "
-           "of them at float precision | decision without those | resolution | relMSE | mean ratio R, G, B |",
+           "of them at float precision | decision without those | resolution | relMSE | image mean ratio R, G, B (z) |",
            "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         if "tests" not in r:
@@ -407,7 +426,7 @@ def markdown(results, a):
             name, r["width"], r["height"], r["lancer_spp"], r["mitsuba_spp"], r["rejected"], r["tests"], r["critical"],
             "pass" if r["lancer_passed"] else "**fail**", r["float_rejected"], r["rejected_above_float"],
             r["critical_above_float"], "pass" if r["above_float_passed"] else "**fail**", r["resolution"], r["relmse"],
-            ", ".join("%.4f" % x for x in r["mean_ratio"])))
+            ", ".join("%.4f" % x for x in r["mean_ratio"]) + " (" + ", ".join("%.1f" % z for z in r["mean_z"]) + ")"))
     out.append("")
     out.append("alpha = %g, 8x8 blocks, lancer seed %d; Mitsuba 3 %s, integrator lancer_whitted." % (
         a.alpha, a.seed, a.variant))
