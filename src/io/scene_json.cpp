@@ -4,6 +4,8 @@
 #include "io/json_reader.h"
 #include "io/json_transform.h"
 #include "lancer/core/error.h"
+#include "lancer/io/asset_path.h"
+#include "lancer/io/environment_loader.h"
 #include "lancer/io/obj_reader.h"
 #include "lancer/render/filter.h"
 #include "lancer/render/sampler.h"
@@ -273,12 +275,23 @@ struct Parser {
     return mesh;
   }
 
-  uint32_t obj_mesh(JsonObject& s) {
+  /// The file a "file" key names, found by resolve_asset; fails naming the places tried.
+  std::string asset(JsonObject& s, const char* kind) {
     const std::string rel = s.get_string("file");
-    const std::string path = (std::filesystem::path(base_dir) / rel).lexically_normal().string();
+    std::vector<std::string> tried;
+    const std::string path = resolve_asset(base_dir, rel, &tried);
+    if (path.empty()) {
+      std::string places;
+      for (const std::string& t : tried) places += (places.empty() ? "" : ", ") + t;
+      s.fail("file", fmt::format("{} file \"{}\" not found (looked in: {})", kind, rel, places));
+    }
+    return path;
+  }
+
+  uint32_t obj_mesh(JsonObject& s) {
+    const std::string path = asset(s, "OBJ");
     auto it = obj_meshes.find(path);
     if (it != obj_meshes.end()) return it->second;
-    if (!std::filesystem::exists(path)) s.fail("file", fmt::format("OBJ file \"{}\" not found", path));
     const uint32_t id = add_mesh(read_obj(path));
     obj_meshes[path] = id;
     return id;
@@ -312,9 +325,7 @@ struct Parser {
       shape.geometry = add_mesh(make_box_mesh(Vec3(lo), Vec3(hi)));
       s.check_unused({"type", "name", "material", "transform", "motion", "min", "max"});
     } else if (type == "gltf") {
-      const std::string rel = s.get_string("file");
-      const std::string path = (std::filesystem::path(base_dir) / rel).lexically_normal().string();
-      if (!std::filesystem::exists(path)) s.fail("file", fmt::format("glTF file \"{}\" not found", path));
+      const std::string path = asset(s, "glTF");
       s.check_unused({"type", "name", "material", "transform", "file"});
       append_gltf(scene, path, shape.world_from_object, gltf);
       return;  // the file's own shapes and materials were added
@@ -403,6 +414,32 @@ struct Parser {
     for (size_t i = 0; i < a.size(); ++i) f(JsonObject(a[i], file, fmt::format("{}[{}]", key, i)));
   }
 
+  /// {"file": image, "radiance": [r, g, b], "scale": s, "rotate_y": degrees}: an image (times
+  /// radiance) or a constant radiance.
+  void environment(JsonObject e) {
+    Environment env;
+    if (e.has("file")) {
+      const std::string p = asset(e, "environment image");
+      try {
+        env = load_environment_image(p);
+      } catch (const UsageError& err) {
+        e.fail("file", err.what());
+      }
+      env.radiance = e.get_color("radiance", Vec3(1.0f));
+    } else {
+      env = constant_environment(e.get_color("radiance", Vec3(1.0f)));
+    }
+    for (int i = 0; i < 3; ++i) {
+      if (!(env.radiance[i] >= 0.0f) || !std::isfinite(env.radiance[i])) e.fail("radiance", "components must be finite and >= 0");
+    }
+    env.scale = float(e.get_number("scale", 1.0));
+    if (!(env.scale >= 0.0f) || !std::isfinite(env.scale)) e.fail("scale", "must be finite and >= 0");
+    env.rotate_y_degrees = e.get_number("rotate_y", 0.0);
+    if (!std::isfinite(env.rotate_y_degrees)) e.fail("rotate_y", "must be a finite angle in degrees");
+    e.check_unused({"file", "radiance", "scale", "rotate_y"});
+    scene.environment = std::move(env);
+  }
+
   void parse(const nlohmann::json& j) {
     JsonObject root(j, file, "");
     if (!root.has("format")) root.fail(fmt::format("missing \"format\": \"{}\"", format_tag));
@@ -418,7 +455,8 @@ struct Parser {
     }
     each(root, "shapes", [&](JsonObject s) { shape(std::move(s)); });
     each(root, "lights", [&](JsonObject l) { light(std::move(l)); });
-    root.check_unused({"format", "name", "camera", "render", "materials", "shapes", "lights"});
+    if (root.has("environment")) environment(root.object("environment"));
+    root.check_unused({"format", "name", "camera", "render", "materials", "shapes", "lights", "environment"});
   }
 };
 

@@ -2,16 +2,14 @@
 // mesh primitives; then the camera (or a framing one) and the default light rig.
 #include "lancer/io/gltf_loader.h"
 
-#include "io/gltf/gltf_accessor.h"
 #include "io/gltf/gltf_animation.h"
 #include "io/gltf/gltf_context.h"
 #include "io/gltf/gltf_images.h"
-#include "io/gltf/gltf_mesh_tangents.h"
 #include "lancer/core/error.h"
 #include "lancer/core/log.h"
+#include "lancer/io/environment_loader.h"
 
 #include <fmt/format.h>
-#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtx/matrix_decompose.hpp>
@@ -27,8 +25,9 @@ namespace {
 using gltf::Context;
 
 const std::set<std::string> supported_extensions = {
-    "KHR_lights_punctual",        "KHR_materials_transmission", "KHR_materials_ior",
+    "KHR_lights_punctual",        "KHR_materials_transmission",      "KHR_materials_ior",
     "KHR_materials_volume",       "KHR_materials_emissive_strength", "KHR_materials_specular",
+    "KHR_texture_transform",      "KHR_mesh_quantization",
 };
 
 tinygltf::Model read_model(const std::string& path, const GltfOptions& options, const std::string* bytes = nullptr,
@@ -66,78 +65,7 @@ tinygltf::Model read_model(const std::string& path, const GltfOptions& options, 
   return model;
 }
 
-DMat4 node_transform(const tinygltf::Node& n) {
-  if (n.matrix.size() == 16) {
-    DMat4 m;
-    for (int i = 0; i < 16; ++i) m[i / 4][i % 4] = n.matrix[size_t(i)];  // glTF is column-major too
-    return m;
-  }
-  DMat4 m(1.0);
-  if (n.translation.size() == 3) m = glm::translate(m, DVec3(n.translation[0], n.translation[1], n.translation[2]));
-  if (n.rotation.size() == 4) m *= glm::mat4_cast(glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]));
-  if (n.scale.size() == 3) m = glm::scale(m, DVec3(n.scale[0], n.scale[1], n.scale[2]));
-  return m;
-}
-
-uint32_t primitive_mesh(Context& c, int mesh_index, int prim_index) {
-  const auto key = std::make_pair(mesh_index, prim_index);
-  if (auto it = c.primitives.find(key); it != c.primitives.end()) return it->second;
-  const tinygltf::Mesh& gm = c.model.meshes[size_t(mesh_index)];
-  const tinygltf::Primitive& p = gm.primitives[size_t(prim_index)];
-  const std::string at = fmt::format("{}, primitive {}", gltf::where(c, "meshes", mesh_index, gm.name), prim_index);
-  auto attribute = [&](const char* name) {
-    const auto it = p.attributes.find(name);
-    return it == p.attributes.end() ? -1 : it->second;
-  };
-  if (attribute("POSITION") < 0) throw SceneError(at + ": no POSITION attribute");
-  TriangleMesh mesh;
-  mesh.name = gm.name;
-  const std::vector<float> pos = gltf::read_floats(c.model, attribute("POSITION"), 3, c.file);
-  for (size_t i = 0; i + 2 < pos.size(); i += 3) mesh.positions.emplace_back(pos[i], pos[i + 1], pos[i + 2]);
-  const size_t nv = mesh.positions.size();
-  auto same_count = [&](size_t n, const char* name) {
-    if (n != nv) throw SceneError(fmt::format("{}: {} has {} elements, POSITION has {}", at, name, n, nv));
-  };
-  if (attribute("NORMAL") >= 0) {
-    const std::vector<float> n = gltf::read_floats(c.model, attribute("NORMAL"), 3, c.file);
-    same_count(n.size() / 3, "NORMAL");
-    for (size_t i = 0; i + 2 < n.size(); i += 3) mesh.normals.emplace_back(n[i], n[i + 1], n[i + 2]);
-  }
-  if (attribute("TEXCOORD_0") >= 0) {
-    const std::vector<float> t = gltf::read_floats(c.model, attribute("TEXCOORD_0"), 2, c.file);
-    same_count(t.size() / 2, "TEXCOORD_0");
-    for (size_t i = 0; i + 1 < t.size(); i += 2) mesh.uvs.emplace_back(t[i], t[i + 1]);
-  }
-  if (p.indices >= 0) {
-    mesh.indices = gltf::read_indices(c.model, p.indices, c.file);
-    for (size_t i = 0; i < mesh.indices.size(); ++i) {
-      if (mesh.indices[i] >= nv) {
-        throw SceneError(fmt::format("{}: index {} (element {} of accessors[{}]) is past the vertex count {}", at,
-                                     mesh.indices[i], i, p.indices, nv));
-      }
-    }
-  } else {
-    for (uint32_t i = 0; i < nv; ++i) mesh.indices.push_back(i);
-  }
-  mesh.indices.resize(mesh.indices.size() / 3 * 3);
-  const uint32_t material = gltf::material_for(c, p.material);
-  if (c.scene.materials[material].normal_texture >= 0) {
-    if (attribute("TANGENT") >= 0) {
-      const std::vector<float> t = gltf::read_floats(c.model, attribute("TANGENT"), 4, c.file);
-      same_count(t.size() / 4, "TANGENT");
-      for (size_t i = 0; i + 3 < t.size(); i += 4) mesh.tangents.emplace_back(t[i], t[i + 1], t[i + 2], t[i + 3] < 0 ? -1.0f : 1.0f);
-    } else {
-      gltf::generate_tangents(mesh);
-    }
-  }
-  const uint32_t id = uint32_t(c.scene.meshes.size());
-  c.scene.meshes.push_back(std::move(mesh));
-  c.primitives[key] = id;
-  return id;
-}
-
-/// World transforms of a node at every sample time; the first is the shutter-open pose.
-using Poses = std::vector<DMat4>;
+using gltf::Poses;
 
 std::vector<TransformKey> keys_of(const Context& c, const Poses& world) {
   std::vector<TransformKey> keys;
@@ -160,11 +88,8 @@ void visit(Context& c, int node_index, const Poses& parent, std::vector<int>& pa
     throw SceneError(fmt::format("{}: the node hierarchy has a cycle", gltf::where(c, "nodes", node_index, c.model.nodes[size_t(node_index)].name)));
   }
   const tinygltf::Node& node = c.model.nodes[size_t(node_index)];
-  const auto anim = c.animations.find(node_index);
   Poses world(parent.size());
-  for (size_t k = 0; k < parent.size(); ++k) {
-    world[k] = parent[k] * (anim == c.animations.end() ? node_transform(node) : gltf::animated_local(node, anim->second, c.times[k]));
-  }
+  for (size_t k = 0; k < parent.size(); ++k) world[k] = parent[k] * gltf::local_at(c, node_index, k);
   const bool moving = std::any_of(world.begin(), world.end(), [&](const DMat4& w) { return w != world[0]; });
   const DMat4& m = world[0];
   for (int i = 0; i < 16; ++i) {
@@ -183,10 +108,17 @@ void visit(Context& c, int node_index, const Poses& parent, std::vector<int>& pa
       }
       Shape s;
       s.name = node.name.empty() ? gm.name : node.name;
-      s.geometry = primitive_mesh(c, node.mesh, int(pi));
       s.material = gltf::material_for(c, gm.primitives[pi].material);
-      s.world_from_object = m;
-      if (moving) s.motion = keys_of(c, world);
+      const bool skinned = node.skin >= 0, morphed = !gm.primitives[pi].targets.empty();
+      if (skinned || morphed) {
+        // one mesh for this node: its weights and joints are its own
+        s.geometry = gltf::deformed_mesh(c, node_index, node.mesh, int(pi));
+      } else {
+        s.geometry = gltf::primitive_mesh(c, node.mesh, int(pi));
+      }
+      // a skinned mesh is placed by its joints alone (spec 3.7.3: the node's transform is ignored)
+      s.world_from_object = skinned ? DMat4(1.0) : m;
+      if (moving && !skinned) s.motion = keys_of(c, world);
       c.scene.shapes.push_back(s);
     }
   }
@@ -204,6 +136,23 @@ void visit(Context& c, int node_index, const Poses& parent, std::vector<int>& pa
   path.push_back(node_index);
   for (int child : node.children) visit(c, child, world, path);
   path.pop_back();
+}
+
+/// MASK and BLEND materials whose coverage is 1 everywhere (factor alpha 1, no base colour
+/// texture, no vertex alpha below 1 on their meshes) need no alpha test.
+void opaque_when_fully_covered(Context& c) {
+  std::set<uint32_t> partly;
+  for (const Shape& s : c.scene.shapes) {
+    if (s.kind != GeometryKind::Mesh) continue;
+    for (const Vec4& col : c.scene.meshes[s.geometry].colors)
+      if (col.a < 1.0f) partly.insert(s.material);
+  }
+  for (const auto& [index, id] : c.materials) {
+    Material& m = c.scene.materials[id];
+    if (index >= 0 && m.alpha_mode != AlphaMode::Opaque && m.alpha >= 1.0f && m.albedo_texture < 0 && !partly.count(id)) {
+      m.alpha_mode = AlphaMode::Opaque;
+    }
+  }
 }
 
 void read_nodes(Context& c, const DMat4& world_from_file) {
@@ -224,6 +173,11 @@ void read_nodes(Context& c, const DMat4& world_from_file) {
       if (!child[i]) roots.push_back(int(i));
   }
   c.animations = gltf::read_animations(c.model, c.file);
+  c.world_from_file = world_from_file;
+  c.parents.assign(c.model.nodes.size(), -1);
+  for (size_t i = 0; i < c.model.nodes.size(); ++i)
+    for (int k : c.model.nodes[i].children)
+      if (k >= 0 && size_t(k) < c.parents.size() && c.parents[size_t(k)] < 0) c.parents[size_t(k)] = int(i);
   c.times = {c.options.shutter_open};
   if (c.options.shutter_close > c.options.shutter_open && !c.animations.empty()) {
     c.times.clear();
@@ -231,6 +185,7 @@ void read_nodes(Context& c, const DMat4& world_from_file) {
   }
   std::vector<int> path;
   for (int r : roots) visit(c, r, Poses(c.times.size(), world_from_file), path);
+  opaque_when_fully_covered(c);
 }
 
 /// A camera on the +z side of the bounding box, framing it with a 40 degree field of view.
@@ -247,41 +202,21 @@ Camera framing_camera(const Scene& scene) {
   return cam;
 }
 
-/// The default light rig for files without lights: a key light from above-left of the camera,
-/// a dimmer fill from the camera, and a dim constant background.
-void add_default_lights(Scene& scene, const std::string& file) {
-  const DVec3 forward = glm::normalize(scene.camera.look_at - scene.camera.position);
-  const DVec3 right = glm::normalize(glm::cross(forward, scene.camera.up));
-  const DVec3 up = glm::cross(right, forward);
-  Light key;
-  key.name = "default key";
-  key.kind = LightKind::Directional;
-  key.direction = glm::normalize(forward - 0.8 * up + 0.6 * right);
-  key.intensity = Rgb(2.5f);
-  Light fill;
-  fill.name = "default fill";
-  fill.kind = LightKind::Directional;
-  fill.direction = forward;
-  fill.intensity = Rgb(0.6f);
-  scene.lights.push_back(key);
-  scene.lights.push_back(fill);
-  scene.render.background = Rgb(0.18f);
-  warn_once("gltf-default-lights", fmt::format("{}: no lights and no emissive surfaces: added the default light rig "
-                                               "(key and fill directional lights, background 0.18); --no-default-lights turns it off",
+/// The default lighting for files without punctual lights (most glTF files are made for viewers
+/// that light them with an environment): the built-in studio environment. Emissive surfaces do
+/// not switch it off: a decal is not a light that shows the model.
+void add_default_lighting(Scene& scene, const std::string& file) {
+  scene.environment = studio_environment();
+  warn_once("gltf-default-lights", fmt::format("{}: no KHR_lights_punctual lights: lit by lancer's built-in studio environment "
+                                               "(docs/gltf.md); --no-default-lights turns it off",
                                                file));
-}
-
-bool has_emitters(const Scene& scene) {
-  for (const Shape& s : scene.shapes)
-    if (scene.materials[s.material].emits()) return true;
-  return false;
 }
 
 }  // namespace
 
 void append_gltf(Scene& scene, const std::string& path, const DMat4& world_from_file, const GltfOptions& options) {
   const tinygltf::Model model = read_model(path, options);
-  Context c{model, path, scene, options, {}, {}, {}, {}, false, {}, 0, 0, {}, {}};
+  Context c{model, path, scene, options};
   read_nodes(c, world_from_file);
 }
 
@@ -302,7 +237,7 @@ namespace {
 Scene build_scene(const tinygltf::Model& model, const std::string& path, const GltfOptions& options) {
   Scene scene;
   scene.source = path;
-  Context c{model, path, scene, options, {}, {}, {}, {}, false, {}, 0, 0, {}, {}};
+  Context c{model, path, scene, options};
   scene.render.shutter_open = options.shutter_open;
   scene.render.shutter_close = options.shutter_close;
   read_nodes(c, DMat4(1.0));
@@ -319,7 +254,7 @@ Scene build_scene(const tinygltf::Model& model, const std::string& path, const G
   } else {
     scene.camera = framing_camera(scene);
   }
-  if (options.default_lights && scene.lights.empty() && !has_emitters(scene)) add_default_lights(scene, path);
+  if (options.default_lights && scene.lights.empty()) add_default_lighting(scene, path);
   return scene;
 }
 
