@@ -23,6 +23,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
+import assets  # noqa: E402
 
 # per scene: lancer samples per pixel, Mitsuba samples per pass and passes, and a variant when
 # Mitsuba cannot express the scene as it is (dof: round aperture). The counts balance the two
@@ -34,23 +35,43 @@ SCENES = {
     "penumbra": {"spp": 1024, "mitsuba_spp": 64, "passes": 64},
     "glossy": {"spp": 1024, "mitsuba_spp": 64, "passes": 64},
     "dof": {"spp": 2048, "mitsuba_spp": 64, "passes": 64, "variant": {"camera": {"blades": 0}}},
-    # the knot's triangles are wound against its vertex normals (issue 14, item L); the variant
-    # reverses them, so that both renderers see the same sides
     "knot": {"spp": 1024, "mitsuba_spp": 64, "passes": 32},
-    "knot-consistent": {"scene": "knot", "spp": 1024, "mitsuba_spp": 64, "passes": 32,
-                        "variant": {"flip_winding": True}},
+    # the knot with every triangle wound against its vertex normals: a mesh with normals has its
+    # front where they point, whatever the winding (issue 14, item L), so nothing may change
+    "knot-flipped": {"scene": "knot", "spp": 1024, "mitsuba_spp": 64, "passes": 32,
+                     "variant": {"flip_winding": True}},
     # the same scene turned as a whole: the image must not change (issue 14, item A: lancer drops
     # the area light of a rectangle whose rotated corners miss its exact-rectangle test)
     "penumbra-rotated": {"scene": "penumbra", "spp": 1024, "mitsuba_spp": 64, "passes": 64,
                          "variant": {"rotate_y": 30}},
+    # issue 15: mirror, glass, diffuse and rough metal under a sky with a small bright sun
+    # (make_sky.py writes OUT/assets/sky.exr, found through LANCER_ASSET_PATH)
+    "env-sky": {"spp": 2048, "mitsuba_spp": 64, "passes": 48, "assets": ["sky.exr"]},
 }
 DEFAULT = {"spp": 512, "mitsuba_spp": 64, "passes": 32}  # feature scenes and other files
 
 
 # the scripts a reference depends on (its cache key)
 REFERENCE_SOURCES = ["reference.py", "mitsuba_env.py", "lancer_to_mitsuba.py", "lancer_integrator.py",
-                     "lancer_bsdfs.py", "lancer_emitters.py"]
-FEATURE_SCENES = ["features-uv", "features-lights", "features-glass", "features-pane"]  # scripts/mitsuba/scenes: converter coverage
+                     "lancer_bsdfs.py", "lancer_emitters.py", "assets.py"]
+FEATURE_SCENES = ["features-uv", "features-lights", "features-glass", "features-pane", "env-sky"]  # scripts/mitsuba/scenes: converter coverage
+
+
+def make_assets(mi, names, out):
+    """Writes the generated files the scenes `names` need into OUT/assets and puts that folder
+    first on LANCER_ASSET_PATH (for lancer, and for the converter through assets.py)."""
+    needed = {f for n in names for f in SCENES.get(n, {}).get("assets", [])}
+    if not needed:
+        return
+    import make_sky
+    folder = os.path.join(out, "assets")
+    for f in sorted(needed):
+        if f == "sky.exr":
+            img, _ = make_sky.sky()
+            make_sky.write_exr(mi, os.path.join(folder, f), img)
+        else:
+            raise ValueError("no generator for asset %s" % f)
+    os.environ["LANCER_ASSET_PATH"] = ":".join([folder] + [d for d in os.environ.get("LANCER_ASSET_PATH", "").split(":") if d])
 
 
 def scene_path(entry):
@@ -70,12 +91,11 @@ def sha_file(path, h=None):
     return h
 
 
-def scene_files(scene_json, base):
-    """The scene file's meshes (OBJ), for the cache key."""
-    files = []
-    for s in scene_json.get("shapes", []):
-        if "file" in s:
-            files.append(os.path.normpath(os.path.join(base, s["file"])))
+def scene_files(scene_json):
+    """The files a resolved scene (variant_scene) names: meshes and the environment image."""
+    files = [s["file"] for s in scene_json.get("shapes", []) if "file" in s]
+    if "file" in scene_json.get("environment", {}):
+        files.append(scene_json["environment"]["file"])
     return files
 
 
@@ -120,24 +140,29 @@ def rotate_scene_y(j, degrees):
                 obj[k] = rot(obj[k])
 
 
-def variant_scene(src, variant, out_dir, name):
-    """A copy of scene src with `variant` applied (paths made absolute), under out_dir: its keys
-    are merged into the scene's objects, except "flip_winding" (reverse the faces of OBJ files)."""
+def variant_scene(src, variant, out_dir, name, lancer):
+    """A copy of scene src under out_dir with its files resolved to absolute paths as lancer
+    finds them (assets.py; None when one is missing: the renderers then report it) and `variant`
+    applied: its keys are merged into the scene's objects, except "flip_winding" (reverse the
+    faces of OBJ files) and "rotate_y" (turn the whole scene)."""
     with open(src) as f:
         j = json.load(f)
-    if not variant:
-        return src, j
+    variant = variant or {}
     base = os.path.dirname(os.path.abspath(src))
+    for obj in j.get("shapes", []) + ([j["environment"]] if "file" in j.get("environment", {}) else []):
+        if "file" in obj:
+            found = assets.resolve(base, obj["file"], lancer)
+            if found is None:
+                return src, j
+            obj["file"] = found
     for key, value in variant.items():
         if key not in ("flip_winding", "rotate_y"):
             j[key] = dict(j.get(key, {}), **value)
     if "rotate_y" in variant:
         rotate_scene_y(j, variant["rotate_y"])
     for s in j.get("shapes", []):
-        if "file" in s:
-            s["file"] = os.path.normpath(os.path.join(base, s["file"]))
-            if variant.get("flip_winding"):
-                s["file"] = flipped_obj(s["file"], out_dir)
+        if "file" in s and variant.get("flip_winding"):
+            s["file"] = flipped_obj(s["file"], out_dir)
     os.makedirs(out_dir, exist_ok=True)
     path = os.path.join(out_dir, name + ".json")
     with open(path, "w") as f:
@@ -299,6 +324,7 @@ def main():
         sha_file(os.path.join(HERE, f), sources)
     os.makedirs(a.out, exist_ok=True)
     os.makedirs(a.cache, exist_ok=True)
+    make_assets(mi, names, a.out)
     results = []
     for entry in names:
         name = os.path.splitext(os.path.basename(entry))[0]
@@ -307,7 +333,7 @@ def main():
         m_spp = a.mitsuba_spp or cfg["mitsuba_spp"]
         passes = a.passes or max(2, cfg["passes"] // a.quick)
         src = scene_path(entry)
-        path, sj = variant_scene(src, cfg.get("variant"), os.path.join(a.out, "scenes"), name + "-variant")
+        path, sj = variant_scene(src, cfg.get("variant"), os.path.join(a.out, "scenes"), name, a.lancer)
         width, height = image_size(sj, a.width)
         row = {"scene": name, "variant": cfg.get("variant"), "width": width, "height": height, "lancer_spp": spp,
                "lancer_args": cfg.get("lancer_args", []) + a.lancer_args.split(),
@@ -316,7 +342,7 @@ def main():
         # the Mitsuba reference, cached
         key = hashlib.sha256()
         sha_file(path, key)
-        for f in scene_files(sj, os.path.dirname(os.path.abspath(path))):
+        for f in scene_files(sj):
             if os.path.isfile(f):
                 sha_file(f, key)
         key.update(json.dumps([width, height, m_spp, passes, a.variant, mi.__version__]).encode())
@@ -328,7 +354,7 @@ def main():
         if a.no_cache or not os.path.isfile(ref):
             cmd = [sys.executable, os.path.join(HERE, "reference.py"), path, "--out", ref, "--width", str(width),
                    "--height", str(height), "--spp", str(m_spp), "--passes", str(passes), "--variant", a.variant,
-                   "--peer", a.peer]
+                   "--peer", a.peer, "--lancer", a.lancer]
             r = run(cmd)
             if r.returncode == 3:
                 row["status"] = "not expressible: " + r.stderr.strip().splitlines()[-1]

@@ -14,8 +14,8 @@ Where they differ from Mitsuba's built-ins (roughconductor / roughdielectric use
 G1(wi) G1(wo) and the complex-IOR or exact Fresnel): lancer uses Smith's height-correlated
 G2 = 1 / (1 + Lambda(wi) + Lambda(wo)) and Schlick's Fresnel for metals. The GGX distribution,
 its visible-normal sampling and G1 are Mitsuba's own (mi.MicrofacetDistribution); Lambda is
-recovered from G1 as 1/G1 - 1. Rough transmission follows Mitsuba's radiance convention (scaled
-by 1/eta^2); lancer does not scale (issue 14, item I): the factors cancel on closed objects.
+recovered from G1 as 1/G1 - 1. Rough transmission follows the radiance convention (scaled by
+1/eta^2) that Mitsuba's dielectrics and lancer (since issue 14, item I) share.
 
 Call register() once after the variant is set.
 """

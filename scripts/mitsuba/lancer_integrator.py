@@ -42,13 +42,11 @@ class LancerWhitted(mi.SamplingIntegrator):
         self.max_depth = int(props.get("max_depth", 8))
         self.light_samples = int(props.get("light_samples", 1))
         self.mis = bool(props.get("mis", True))
-        # lancer does not trace rays whose path weight (its split weights: Fresnel R or 1 - R at
-        # glass, the mirror's reflectance, lobe weights / glossy_samples) is below min_weight
+        # lancer does not trace rays whose path weight (the product of its split weights: Fresnel R
+        # or (1 - R) / eta^2 at glass, the mirror's reflectance, lobe weights / glossy_samples,
+        # absorption) is below min_weight (max over channels)
         self.min_weight = float(props.get("min_weight", 1e-4))
         self.glossy_samples = int(props.get("glossy_samples", 4))
-        # Mitsuba scales radiance by 1/eta^2 where it refracts (so does pbrt-v4; lancer is to follow,
-        # issue 14, item I); false undoes it, for lancer's old convention
-        self.eta_scaling = bool(props.get("eta_scaling", True))
         self.background = mi.Color3f(float(props.get("background_r", 0.0)), float(props.get("background_g", 0.0)),
                                      float(props.get("background_b", 0.0)))
 
@@ -136,12 +134,14 @@ class LancerWhitted(mi.SamplingIntegrator):
             go &= _has_any(bs.sampled_type, _SCATTER)
             go &= dr.max(weight) > 0.0
             passes = mi.has_flag(bs.sampled_type, mi.BSDFFlags.Null)  # an interface that changes no medium
-            unscaled = weight * dr.square(bs.eta)  # without the 1/eta^2 of refraction
-            beta *= dr.select(go, weight if self.eta_scaling else unscaled, 0.0)
-            # lancer's weight for this ray: the chosen branch's share (lancer does not scale by eta)
+            # radiance refracted into a medium of relative index eta carries 1/eta^2 (Mitsuba's
+            # dielectrics and lancer alike, issue 14, item I)
+            beta *= dr.select(go, weight, 0.0)
+            # lancer's weight for this ray: the chosen branch's share of the split (delta lobes:
+            # weight * pdf = R or (1 - R) / eta^2), or the lobe weight / glossy_samples
             glossy = mi.has_flag(bs.sampled_type, mi.BSDFFlags.Glossy)
             k = dr.select(glossy & ~split, float(self.glossy_samples), 1.0)
-            share = dr.select(glossy, unscaled / k, unscaled * bs.pdf)
+            share = dr.select(glossy, weight / k, weight * bs.pdf)
             split_weight *= dr.select(go, share, 0.0)
             split |= go & glossy
             go &= dr.max(split_weight) >= self.min_weight

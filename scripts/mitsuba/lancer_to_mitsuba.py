@@ -19,6 +19,7 @@ import os
 
 import numpy as np
 
+import assets
 import lancer_bsdfs
 import lancer_emitters
 import lancer_integrator
@@ -131,7 +132,7 @@ def _m4(m):
 
 class Converter:
     def __init__(self, path, width=None, height=None, spp=None, seed=None, max_depth=None,
-                 light_samples=None, round_aperture=False, min_weight=1e-4, eta_scaling=True):
+                 light_samples=None, round_aperture=False, min_weight=1e-4, lancer=None):
         self.path = path
         self.base = os.path.dirname(os.path.abspath(path))
         with open(path) as f:
@@ -152,7 +153,7 @@ class Converter:
         self.light_samples = int(light_samples or r.get("light_samples", 1))
         self.round_aperture = round_aperture
         self.min_weight = float(min_weight)  # lancer's IntegratorOptions::min_weight
-        self.eta_scaling = bool(eta_scaling)  # radiance scaled by 1/eta^2 on refraction
+        self.lancer = lancer  # the binary: assets are also looked for in its scenes/ folder
         self.notes = []
         self.d = {"type": "scene"}
         self.objs = {}        # OBJ file -> (positions, indices, normals, uvs)
@@ -189,7 +190,6 @@ class Converter:
         self.d["integrator"] = {"type": "lancer_whitted", "max_depth": self.max_depth,
                                 "light_samples": self.light_samples,
                                 "glossy_samples": int(r.get("glossy_samples", 4)), "min_weight": self.min_weight,
-                                "eta_scaling": self.eta_scaling,
                                 "background_r": self.background[0], "background_g": self.background[1],
                                 "background_b": self.background[2]}
 
@@ -285,13 +285,19 @@ class Converter:
         return {"type": "lancer_area2" if two else "area", "radiance": _rgb(e) if not two else e}
 
     # -- geometry ------------------------------------------------------------------------------
+    def asset(self, rel, where, what):
+        """The file a scene path names, found as lancer finds it (assets.py)."""
+        path = assets.resolve(self.base, rel, self.lancer)
+        if path is None:
+            self.fail(where, "%s \"%s\" not found (next to the scene, in LANCER_ASSET_PATH or in scenes/ next to "
+                             "the lancer binary)" % (what, rel))
+        return path
+
     def obj_mesh(self, rel, where):
         import mitsuba as mi
-        path = os.path.normpath(os.path.join(self.base, rel))
+        path = self.asset(rel, where + ".file", "OBJ file")
         if path in self.objs:
             return self.objs[path]
-        if not os.path.exists(path):
-            self.fail(where + ".file", "OBJ file \"%s\" not found" % path)
         with open(path, "rb") as f:
             data = f.read()
         has_normals = data.startswith(b"vn ") or b"\nvn " in data
@@ -319,8 +325,8 @@ class Converter:
             Nw = np.where(length > 0, Nw / np.maximum(length, 1e-300), 0.0)
             # Mitsuba's BSDFs take the side from the shading normal, its media (and emitters' area
             # pdfs) from the winding: faces whose winding disagrees with their vertex normals are
-            # turned to the normals' side, the peers' convention (pbrt-v4 flips n_g towards n_s;
-            # lancer issue 14, item L: lancer takes the side from the winding)
+            # turned to the normals' side, which is where lancer puts a face's front when the mesh
+            # has vertex normals (docs/conventions.md "Sides"; issue 14, item L; pbrt-v4 alike)
             ng = np.cross(Pw[F[:, 1]] - Pw[F[:, 0]], Pw[F[:, 2]] - Pw[F[:, 0]])
             against = np.sum(ng * Nw[F].sum(axis=1), axis=1) < 0.0
             if against.any():
@@ -596,18 +602,26 @@ class Converter:
                 self.fail(where + ".type", "light type \"%s\" is not converted" % kind)
 
     def environment(self):
-        """Reserved: an `environment` block {"file", "radiance", "scale", "rotate_y"} as Mitsuba's
-        `envmap` (+y up, u = atan2(d.x, -d.z) / 2pi, v = acos(d.y) / pi) or `constant` emitter, seen
-        by escaping rays (with MIS after glossy lobes) and sampled for direct light."""
+        """lancer's `environment` {"file", "radiance", "scale", "rotate_y"} as Mitsuba's `envmap`
+        (the same convention: +y up, u = atan2(d.x, -d.z) / 2pi, v = acos(d.y) / pi, bilinear with
+        column i at u = (i + 1/2) / width, row j at v = j / (height - 1)) or `constant` emitter:
+        seen by escaping rays (with MIS after glossy lobes) and sampled for direct light."""
         import mitsuba as mi
         e = self.j.get("environment")
         if e is None:
             return
+        unknown = set(e) - {"file", "radiance", "scale", "rotate_y"}
+        if unknown:
+            self.fail("environment." + sorted(unknown)[0], "unknown key")
         scale = float(e.get("scale", 1.0))
+        # lancer: to_world(d) = (c x + s z, y, -s x + c z), a right-handed turn about +y, as Mitsuba's rotate
         rot = mi.ScalarTransform4f().rotate([0, 1, 0], float(e.get("rotate_y", 0.0)))
         if "file" in e:
-            self.d["environment"] = {"type": "envmap", "filename": os.path.join(self.base, e["file"]),
-                                     "scale": scale, "to_world": rot}
+            factor = _color(e.get("radiance"), 1.0)
+            if len(set(factor)) != 1:
+                self.fail("environment.radiance", "a coloured factor on an image (Mitsuba's envmap scale is one number)")
+            path = self.asset(e["file"], "environment.file", "environment image")
+            self.d["environment"] = {"type": "envmap", "filename": path, "scale": scale * factor[0], "to_world": rot}
         else:
             self.d["environment"] = {"type": "constant",
                                      "radiance": _rgb([scale * c for c in _color(e.get("radiance"), 1.0)])}

@@ -101,8 +101,7 @@ def main():
     ap.add_argument("--round-aperture", action="store_true")
     ap.add_argument("--min-weight", type=float, default=1e-4,
                     help="stop paths whose lancer weight falls below this, as lancer does (0: never)")
-    ap.add_argument("--no-eta-scaling", action="store_true",
-                    help="no 1/eta^2 on refraction (lancer before issue 14, item I; matters for open surfaces only)")
+    ap.add_argument("--lancer", help="the lancer binary: its scenes/ folder is searched for assets, as lancer does")
     ap.add_argument("--variant", default="llvm_ad_rgb")
     ap.add_argument("--peer", help="the Mitsuba peer folder (../shared/peers/mitsuba)")
     a = ap.parse_args()
@@ -114,14 +113,14 @@ def main():
     try:
         mean, var, notes, times = render_reference(mi, a.scene, a.spp, a.passes, a.seed, width=a.width, height=a.height,
                                                    max_depth=a.max_depth, round_aperture=a.round_aperture,
-                                                   min_weight=a.min_weight, eta_scaling=not a.no_eta_scaling)
+                                                   min_weight=a.min_weight, lancer=a.lancer)
     except l2m.Unsupported as e:
         print("not expressible in Mitsuba: %s" % e, file=sys.stderr)
         return 3
     meta = {"lancer:spp": a.spp * a.passes, "mitsuba:spp_per_pass": a.spp, "mitsuba:passes": a.passes,
             "mitsuba:total_spp": a.spp * a.passes, "mitsuba:seed": a.seed, "mitsuba:variant": a.variant,
             "mitsuba:version": mi.__version__, "mitsuba:integrator": "lancer_whitted",
-            "mitsuba:min_weight": a.min_weight, "mitsuba:eta_scaling": int(not a.no_eta_scaling),
+            "mitsuba:min_weight": a.min_weight,
             "mitsuba:scene": os.path.basename(a.scene)}
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     write_exr(mi, a.out, mean, var, meta)
