@@ -87,5 +87,9 @@ set_tests_properties(farm.slurm_tiles PROPERTIES LABELS farm SKIP_RETURN_CODE 77
 add_test(NAME mitsuba.crosscheck
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/mitsuba-crosscheck --lancer $<TARGET_FILE:lancer> --out ${CMAKE_BINARY_DIR}/mitsuba-crosscheck)
 set_tests_properties(mitsuba.crosscheck PROPERTIES LABELS mitsuba SKIP_RETURN_CODE 77 TIMEOUT 14400 RUN_SERIAL TRUE)
+# the environment cross-check alone (issue 15; a few minutes, its reference cached with the others')
+add_test(NAME mitsuba.crosscheck.env
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/mitsuba-crosscheck --scenes env-sky --lancer $<TARGET_FILE:lancer> --out ${CMAKE_BINARY_DIR}/mitsuba-crosscheck-env)
+set_tests_properties(mitsuba.crosscheck.env PROPERTIES LABELS mitsuba SKIP_RETURN_CODE 77 TIMEOUT 3600 RUN_SERIAL TRUE)
 add_test(NAME mitsuba.validate COMMAND ${CMAKE_SOURCE_DIR}/scripts/mitsuba-crosscheck --validate)
 set_tests_properties(mitsuba.validate PROPERTIES LABELS mitsuba SKIP_RETURN_CODE 77 TIMEOUT 1800 RUN_SERIAL TRUE)

@@ -8,7 +8,9 @@
    compared with the closed form at the point the camera ray hits (found by a separate
    ray_intersect): albedo / pi * E with E = I cos / d^2 (point), the glTF spot falloff, E cos
    (directional), and Lambert's polygon formula for one- and two-sided rectangle lights
-   (stochastic: per-pixel z-scores against the variance of the mean).
+   (stochastic: per-pixel z-scores against the variance of the mean); under make_sky's sky
+   (envmap, turned and scaled), escaping rays against the documented lookup per sample and
+   the plane against rho/pi times the irradiance by quadrature.
 2. Mitsuba's own `direct` integrator against lancer_whitted on a diffuse scene with a quad and a
    sphere light (same expectation: emission + direct light): per-pixel z-scores.
 3. The Python BSDFs: Mitsuba's chi^2 test of sample() against pdf() (mi.chi2), and
@@ -190,6 +192,87 @@ def sphere_emitter(mi, folder, spp):
     z_check("closed form: plane lit by an emissive sphere (pi L r^2 cos/d^2)", z, stats)
 
 
+def envmap_lookup(img, d, corners=False):
+    """The documented convention (docs/conventions.md "Environment"), written out here: u =
+    atan2(d.x, -d.z) / 2pi in [0, 1), v = acos(d.y) / pi; bilinear with column i at
+    u = (i + 1/2) / width (periodic) and row j at v = j / (height - 1). d: N x 3 unit vectors.
+    corners=True: the largest of the four texels instead."""
+    h, w, _ = img.shape
+    u = np.mod(np.arctan2(d[:, 0], -d[:, 2]) / (2 * math.pi), 1.0)
+    v = np.arccos(np.clip(d[:, 1], -1, 1)) / math.pi
+    x, y = u * w - 0.5, v * (h - 1)
+    x0 = np.floor(x)
+    y0 = np.minimum(np.floor(y), h - 2)
+    fx, fy = (x - x0)[:, None], np.clip(y - y0, 0, 1)[:, None]
+    i0, j0 = np.mod(x0.astype(np.int64), w), y0.astype(np.int64)
+    i1 = np.mod(i0 + 1, w)
+    if corners:
+        return np.maximum.reduce([img[j0, i0], img[j0, i1], img[j0 + 1, i0], img[j0 + 1, i1]])
+    top = (1 - fx) * img[j0, i0] + fx * img[j0, i1]
+    bottom = (1 - fx) * img[j0 + 1, i0] + fx * img[j0 + 1, i1]
+    return (1 - fy) * top + fy * bottom
+
+
+def environment_plane(mi, folder, spp):
+    """A diffuse plane alone under make_sky's sky (turned by rotate_y, scaled): camera rays that
+    miss see scale * the documented lookup in the turned direction, per sample to float
+    precision (Mitsuba's envmap against the convention lancer implements); the plane shows
+    rho/pi * E everywhere, E = the integral of L cos over the upper hemisphere by quadrature of
+    the bilinear interpolant (stochastic: z-scores)."""
+    import lancer_to_mitsuba as l2m
+    import make_sky
+    rho, scale, turn = 0.5, 1.5, 40.0
+    img, _ = make_sky.sky()
+    make_sky.write_exr(mi, os.path.join(folder, "sky.exr"), img)
+    img = img.astype(np.float64)
+    sc = plane_scene([])
+    sc["camera"] = {"position": [0.2, 1.0, 3.0], "look_at": [0, 1.1, 0], "fov_y": 70}
+    sc["render"]["light_samples"] = 2
+    sc["environment"] = {"file": "sky.exr", "scale": scale, "rotate_y": turn}
+    d, _ = l2m.convert(write_scene(folder, "sky", sc), spp=spp)
+    L, p, n, valid, shape = samples(mi, mi.load_dict(d), spp, 7)
+    # the camera rays' directions again (for the misses): the same sampler sequence as samples()
+    import drjit as dr
+    scene = mi.load_dict(d)
+    sensor = scene.sensors()[0]
+    w, h = (int(v) for v in sensor.film().crop_size())
+    sampler = sensor.sampler().clone()
+    sampler.seed(7, w * h * spp)
+    pixel = dr.arange(mi.UInt32, w * h * spp) // spp
+    pos = (mi.Point2f(mi.Float(pixel % w), mi.Float(pixel // w)) + sampler.next_2d()) / mi.ScalarVector2f(w, h)
+    ray, _ = sensor.sample_ray(0.0, sampler.next_1d(), pos, mi.Point2f(0.5))
+    dirs = np.stack([np.array(ray.d.x, dtype=np.float64), np.array(ray.d.y, dtype=np.float64),
+                     np.array(ray.d.z, dtype=np.float64)], axis=-1)
+    t = math.radians(turn)
+    c, s_ = math.cos(t), math.sin(t)
+    # lancer's to_environment: the inverse of the turn about +y
+    env_dirs = np.stack([c * dirs[:, 0] - s_ * dirs[:, 2], dirs[:, 1], s_ * dirs[:, 0] + c * dirs[:, 2]], axis=-1)
+    miss = ~valid
+    expected_miss = scale * envmap_lookup(img, env_dirs[miss])
+    # the tolerance is relative to the largest of the four texels interpolated: at the sun's rim
+    # the radiance changes by 300 over one texel, and float32 directions (atan2, acos) put the
+    # lookup ~1e-4 texel off there
+    corner = envmap_lookup(img, env_dirs[miss], corners=True)
+    err = np.abs(L[miss] - expected_miss) / np.maximum(np.maximum(expected_miss, corner), 1e-3)
+    check("closed form: envmap seen by escaping rays (the lookup convention)", miss.sum() > 1000 and err.max() < 1e-4,
+          "max error %.1e of the texels interpolated, over %d samples" % (float(err.max()), int(miss.sum())))
+    # E over the upper hemisphere: midpoint rule on a fine (u, v) grid, d omega = 2 pi^2 sin(pi v) du dv
+    nu, nv = 8192, 2048
+    u = (np.arange(nu) + 0.5) / nu
+    e = np.zeros(3)
+    for v0 in range(0, nv, 256):
+        v = 0.5 * (np.arange(v0, v0 + 256) + 0.5) / nv
+        vv, uu = np.meshgrid(v, u, indexing="ij")
+        th, ph = math.pi * vv.ravel(), 2 * math.pi * uu.ravel()
+        dd = np.stack([np.sin(ph) * np.sin(th), np.cos(th), -np.cos(ph) * np.sin(th)], axis=-1)
+        weight = np.cos(th) * np.sin(th) * 2 * math.pi ** 2 / nu * (0.5 / nv)
+        e += (envmap_lookup(img, dd) * weight[:, None]).sum(axis=0)
+    e *= scale  # the turn about +y does not change the irradiance of a horizontal plane
+    expected = np.where(valid[:, None], rho / math.pi * e[None, :], L)
+    z, stats = zscores(L, expected, shape, spp)
+    z_check("closed form: plane under the sky, rho/pi * E (quadrature)", z, stats)
+
+
 def direct_against_mitsuba(mi, folder, spp):
     import lancer_to_mitsuba as l2m
     sc = {"format": "lancer-scene/1",
@@ -270,6 +353,7 @@ def main():
     with tempfile.TemporaryDirectory() as folder:
         closed_forms(mi, folder, a.spp)
         sphere_emitter(mi, folder, a.spp)
+        environment_plane(mi, folder, a.spp)
         direct_against_mitsuba(mi, folder, a.spp)
     if not a.skip_chi2:
         bsdf_checks(mi)
