@@ -309,7 +309,16 @@ def main():
     ap.add_argument("--alpha", type=float, default=0.01)
     ap.add_argument("--no-render", action="store_true",
                     help="compare the lancer images already in --out with the cached references (no rendering)")
+    ap.add_argument("--table", metavar="JSON,...",
+                    help="print the Markdown table of earlier runs' results.json files (no rendering)")
     a = ap.parse_args()
+    if a.table:
+        rows = []
+        for f in a.table.split(","):
+            with open(f) as fh:
+                rows += json.load(fh)
+        print(markdown(rows, a))
+        return 0
     names = [s for s in a.scenes.split(",") if s]
     for n in names:
         if not os.path.isfile(scene_path(n)):
@@ -440,16 +449,22 @@ def main():
 
 
 def markdown(results, a):
-    out = ["| scene | image | lancer spp | Mitsuba spp | blocks rejected (lancer compare) | binomial decision | "
-           "of them at float precision | decision without those | resolution | relMSE | image mean ratio R, G, B (z) |",
-           "|---|---|---|---|---|---|---|---|---|---|---|"]
+    out = ["| scene | image | lancer spp | Mitsuba spp | lancer s | Mitsuba s | blocks rejected (lancer compare) | "
+           "binomial decision | of them at float precision | decision without those | resolution | relMSE | "
+           "image mean ratio R, G, B (z) |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         if "tests" not in r:
-            out.append("| %s | | | | %s | | | | | | |" % (r["scene"], r["status"]))
+            out.append("| %s | | | | | | %s | | | | | | |" % (r["scene"], r["status"]))
             continue
         name = r["scene"] + (" (variant)" if r.get("variant") else "")
-        out.append("| %s | %dx%d | %d | %d | %d of %d (fails at %d) | %s | %d | %d (fails at %d): %s | %.1e | %.2e | %s |" % (
-            name, r["width"], r["height"], r["lancer_spp"], r["mitsuba_spp"], r["rejected"], r["tests"], r["critical"],
+        if r.get("lancer_args"):
+            name += " `%s`" % " ".join(r["lancer_args"])
+        ms = r.get("mitsuba_seconds")
+        ms = "%s" % ms if ms != "cached" else "cached (%s)" % r.get("reference_seconds")
+        out.append("| %s | %dx%d | %d | %d | %s | %s | %d of %d (fails at %d) | %s | %d | %d (fails at %d): %s | %.1e | %.2e | %s |" % (
+            name, r["width"], r["height"], r["lancer_spp"], r["mitsuba_spp"], r.get("lancer_seconds"), ms,
+            r["rejected"], r["tests"], r["critical"],
             "pass" if r["lancer_passed"] else "**fail**", r["float_rejected"], r["rejected_above_float"],
             r["critical_above_float"], "pass" if r["above_float_passed"] else "**fail**", r["resolution"], r["relmse"],
             ", ".join("%.4f" % x for x in r["mean_ratio"]) + " (" + ", ".join("%.1f" % z for z in r["mean_z"]) + ")"))
