@@ -170,6 +170,14 @@ def variant_scene(src, variant, out_dir, name, lancer):
     return path, j
 
 
+def _named_by_basename(j):
+    j = json.loads(json.dumps(j))
+    for obj in j.get("shapes", []) + [j.get("environment", {})]:
+        if "file" in obj:
+            obj["file"] = os.path.basename(obj["file"])
+    return j
+
+
 def image_size(scene_json, width):
     r = scene_json.get("render", {})
     return width, max(1, int(round(width * r.get("height", 512) / r.get("width", 512))))
@@ -350,7 +358,10 @@ def main():
 
         # the Mitsuba reference, cached
         key = hashlib.sha256()
-        sha_file(path, key)
+        # the scene with its files named by their base names (their content is hashed below), so
+        # that the same scene rendered into another --out folder finds its reference
+        key.update(json.dumps(sj, sort_keys=True).encode() if not scene_files(sj) else
+                   json.dumps(_named_by_basename(sj), sort_keys=True).encode())
         for f in scene_files(sj):
             if os.path.isfile(f):
                 sha_file(f, key)
