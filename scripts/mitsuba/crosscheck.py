@@ -54,7 +54,7 @@ DEFAULT = {"spp": 512, "mitsuba_spp": 64, "passes": 32}  # feature scenes and ot
 # the scripts a reference depends on (its cache key)
 REFERENCE_SOURCES = ["reference.py", "mitsuba_env.py", "lancer_to_mitsuba.py", "lancer_integrator.py",
                      "lancer_bsdfs.py", "lancer_emitters.py", "assets.py"]
-FEATURE_SCENES = ["features-uv", "features-lights", "features-glass", "features-pane", "env-sky"]  # scripts/mitsuba/scenes: converter coverage
+FEATURE_SCENES = ["features-uv", "features-lights", "features-glass", "features-pane", "env-sky", "glass-shell"]  # scripts/mitsuba/scenes: converter coverage
 
 
 def make_assets(mi, names, out):
