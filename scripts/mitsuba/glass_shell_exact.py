@@ -18,7 +18,7 @@ import sys
 
 import numpy as np
 R1, R2, N = 1.0, 0.9, 1.5
-MAXD, MINW = int(sys.argv[1]) if len(sys.argv) > 1 else 8, float(sys.argv[2]) if len(sys.argv) > 2 else 1e-4
+MAXD, MINW = 8, 1e-4  # lancer's max_depth and min weight (set by main)
 
 def fresnel(cos_i, eta):  # eta = n_t / n_i, unpolarised exact
     sin2_t = (1 - cos_i**2) / eta**2
@@ -73,16 +73,31 @@ def node_surface(w, surf, depth, b, acc):
         else:
             node(c[keep], nxt, depth + 1, b[keep], acc)
 
-# camera: (0, 0, 4) looking at the origin, fov_y 30, square image; uniform over the image plane
-M = int(sys.argv[3]) if len(sys.argv) > 3 else 2000
-t = math.tan(math.radians(15))
-x = (np.arange(M) + 0.5) / M * 2 * t - t
-X, Y = np.meshgrid(x, x)
-r2 = X**2 + Y**2
-b = (4 * np.sqrt(r2 / (r2 + 1))).ravel()
-hit = b < R1
-acc = [0.0, 0.0]
-node_surface(np.ones(hit.sum()), "outer_out", 0, b[hit], acc)
-escaped = (acc[0] + (~hit).sum()) / b.size
-trunc = acc[1] / b.size
-print("max_depth %d min_weight %g: image mean %.8f (escaped %.8f, truncated %.6f %%, sum %.9f)" % (MAXD, MINW, 0.5 * escaped, escaped, 100 * trunc, escaped + trunc))
+def escaped_share(b):
+    """The exact escaped share of camera rays with impact parameters b (array, b < 1)."""
+    acc = [0.0, 0.0]
+    node_surface(np.ones(1), "outer_out", 0, np.array([b], dtype=np.float64), acc)
+    return acc[0]
+
+
+def main():
+    global MAXD, MINW
+    MAXD = int(sys.argv[1]) if len(sys.argv) > 1 else 8
+    MINW = float(sys.argv[2]) if len(sys.argv) > 2 else 1e-4
+    # camera: (0, 0, 4) looking at the origin, fov_y 30, square image; uniform over the image plane
+    M = int(sys.argv[3]) if len(sys.argv) > 3 else 2000
+    t = math.tan(math.radians(15))
+    x = (np.arange(M) + 0.5) / M * 2 * t - t
+    X, Y = np.meshgrid(x, x)
+    r2 = X**2 + Y**2
+    b = (4 * np.sqrt(r2 / (r2 + 1))).ravel()
+    hit = b < R1
+    acc = [0.0, 0.0]
+    node_surface(np.ones(hit.sum()), "outer_out", 0, b[hit], acc)
+    escaped = (acc[0] + (~hit).sum()) / b.size
+    trunc = acc[1] / b.size
+    print("max_depth %d min_weight %g: image mean %.8f (escaped %.8f, truncated %.6f %%, sum %.9f)" % (MAXD, MINW, 0.5 * escaped, escaped, 100 * trunc, escaped + trunc))
+
+
+if __name__ == "__main__":
+    main()
