@@ -95,3 +95,16 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME architecture.layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-layers ${CMAKE_SOURCE_DIR})
 endif()
+
+# Optional: lancer against Mitsuba 3 with Welch's t-test, and the checks of the cross-check itself
+# (docs/mitsuba-crosscheck.md; about an hour on 2 cores with empty caches). Label mitsuba, left out
+# of the release preset's default run: `ctest --preset mitsuba`. Skip (77) without a Mitsuba venv.
+add_test(NAME mitsuba.crosscheck
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/mitsuba-crosscheck --lancer $<TARGET_FILE:lancer> --out ${CMAKE_BINARY_DIR}/mitsuba-crosscheck)
+set_tests_properties(mitsuba.crosscheck PROPERTIES LABELS mitsuba SKIP_RETURN_CODE 77 TIMEOUT 14400 RUN_SERIAL TRUE)
+# the environment cross-check alone (issue 15; a few minutes, its reference cached with the others')
+add_test(NAME mitsuba.crosscheck.env
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/mitsuba-crosscheck --scenes env-sky --lancer $<TARGET_FILE:lancer> --out ${CMAKE_BINARY_DIR}/mitsuba-crosscheck-env)
+set_tests_properties(mitsuba.crosscheck.env PROPERTIES LABELS mitsuba SKIP_RETURN_CODE 77 TIMEOUT 3600 RUN_SERIAL TRUE)
+add_test(NAME mitsuba.validate COMMAND ${CMAKE_SOURCE_DIR}/scripts/mitsuba-crosscheck --validate)
+set_tests_properties(mitsuba.validate PROPERTIES LABELS mitsuba SKIP_RETURN_CODE 77 TIMEOUT 1800 RUN_SERIAL TRUE)
