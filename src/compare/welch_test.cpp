@@ -116,8 +116,10 @@ NoiseAwareResult noise_aware_compare(const Image& test, const Image& ref, const 
         v2 /= double(count) * count;
         ++r.tests;
         bool reject;
-        if (v1 + v2 <= 0.0) {
-          reject = m1 != m2;
+        if (std::abs(m1 - m2) <= options.rounding * std::max(std::abs(m1), std::abs(m2))) {
+          reject = false;  // equal to float rounding
+        } else if (v1 + v2 <= 0.0) {
+          reject = true;
         } else {
           const double t = (m1 - m2) / std::sqrt(v1 + v2);
           const double nu1 = count * (n1 - 1.0), nu2 = count * (n2 - 1.0);

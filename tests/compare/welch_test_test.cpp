@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -49,6 +50,36 @@ TEST(WelchTest, DifferentSeedsPassAndTwoPercentBiasFails) {
   const auto biased = test::run_lancer("compare " + dir + "/c.exr " + dir + "/a.exr --noise-aware");
   EXPECT_EQ(biased.exit_code, 1) << biased.output;
   EXPECT_NE(biased.output.find("bias detected"), std::string::npos);
+}
+
+/// An image of n x n pixels of value v with variance-of-the-mean var, rendered with spp samples.
+Image flat_image(int n, float v, float var, int spp) {
+  Image img;
+  img.width = img.height = n;
+  img.channels = {"R", "variance.R"};
+  img.metadata["lancer:spp"] = std::to_string(spp);
+  for (int i = 0; i < n * n; ++i) {
+    img.pixels.push_back(v);
+    img.pixels.push_back(var);
+  }
+  return img;
+}
+
+TEST(WelchTest, FloatRoundingIsNotBias) {
+  // a constant background seen by two renders: zero (or float-noise) variance, means a few ulps
+  // apart (float32 sums of different sample counts); found by the Mitsuba cross-check, where two
+  // correct lancer renders failed in their background blocks
+  const float v = 0.7310f, ulps = std::nextafter(std::nextafter(std::nextafter(v, 1.0f), 1.0f), 1.0f);
+  NoiseAwareOptions options;
+  for (const float var : {0.0f, 1e-20f}) {
+    const NoiseAwareResult r = noise_aware_compare(flat_image(32, ulps, var, 1000), flat_image(32, v, var, 256), {"R"}, options);
+    EXPECT_EQ(r.rejected, 0u) << "variance " << var;
+    EXPECT_TRUE(r.passed);
+  }
+  // a real difference in a zero-variance block is still bias
+  const NoiseAwareResult off = noise_aware_compare(flat_image(32, v * 1.001f, 0.0f, 1000), flat_image(32, v, 0.0f, 256), {"R"}, options);
+  EXPECT_EQ(off.rejected, off.tests);
+  EXPECT_FALSE(off.passed);
 }
 
 }  // namespace

@@ -13,6 +13,11 @@ struct NoiseAwareOptions {
   int block_size = 8;        // pixels per block side
   double alpha = 0.01;       // per-test significance
   double family_p = 1e-3;    // the image fails when this many rejections are less likely than this
+  /// Block means closer than this fraction of the larger one are equal: float rounding, not bias
+  /// (lancer's film and EXR files hold float32 sums; a zero- or tiny-variance block, such as a
+  /// constant background, would otherwise reject a difference of a few ulps). 1e-5 is far below
+  /// what any block resolves at practical sample counts (the cross-check's best is 2.5e-4).
+  double rounding = 1e-5;
 };
 
 struct NoiseAwareResult {
