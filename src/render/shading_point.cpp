@@ -32,6 +32,14 @@ ShadingPoint make_shading_point(const SurfaceInteraction& si, const Vec3& wo, co
   sp.front = glm::dot(si.ng, wo) > 0.0f;
   sp.ng = sp.front ? sp.si.ng : -sp.si.ng;
   sp.ns = sp.front ? sp.si.ns : -sp.si.ns;
+  if (m.clearcoat > 0.0f) {
+    // the coat does not follow the base's normal map (KHR_materials_clearcoat): its own, or none
+    SurfaceInteraction coat = si;
+    if (m.clearcoat_normal_texture >= 0) {
+      apply_normal_map(textures[size_t(m.clearcoat_normal_texture)], si.uv_of(m.clearcoat_normal_uv), m.clearcoat_normal_scale, coat);
+    }
+    sp.coat_ns = sp.front ? coat.ns : -coat.ns;
+  }
   // with bumped or interpolated normals wo may be below ns: the frame falls back to ng, and
   // light and lobe samples are both evaluated in it
   sp.frame = Frame(glm::dot(sp.ns, wo) > 1e-4f ? sp.ns : sp.ng);

@@ -41,7 +41,39 @@ GltfPbrBsdf gltf_bsdf(const Material& m, const ShadingPoint& sp, const std::vect
   return b;
 }
 
+/// The coat's normal in the BSDF's frame: exactly +z when it is the frame's own normal; the
+/// frame's normal when the coat's would face away from wo.
+Vec3 local_coat_normal(const ShadingPoint& sp) {
+  if (sp.coat_ns == sp.frame.n || !(glm::dot(sp.coat_ns, sp.wo) > 1e-4f)) return Vec3(0.0f, 0.0f, 1.0f);
+  return glm::normalize(sp.to_local(sp.coat_ns));
+}
+
+float clearcoat_weight(const Material& m, const ShadingPoint& sp, const std::vector<Texture>& textures) {
+  return std::clamp(m.clearcoat * texel(textures, m.clearcoat_texture, sp.si.uv_of(m.clearcoat_uv)).r, 0.0f, 1.0f);
+}
+
+Bsdf pbr_bsdf(const Material& m, const ShadingPoint& sp, const std::vector<Texture>& textures, float eta) {
+  const GltfPbrBsdf base = gltf_bsdf(m, sp, textures, eta);
+  const float weight = m.clearcoat > 0.0f ? clearcoat_weight(m, sp, textures) : 0.0f;
+  if (!(weight > 0.0f)) return base;
+  ClearcoatBsdf b;
+  b.base = base;
+  b.weight = weight;
+  const float r = m.clearcoat_roughness * texel(textures, m.clearcoat_roughness_texture, sp.si.uv_of(m.clearcoat_roughness_uv)).g;
+  b.alpha = ggx_alpha(std::clamp(r, 0.0f, 1.0f));
+  b.coat = Frame(local_coat_normal(sp));
+  return b;
+}
+
 }  // namespace
+
+float clearcoat_transmittance(const Material& m, const ShadingPoint& sp, const std::vector<Texture>& textures) {
+  if (m.kind != MaterialKind::Pbr || !(m.clearcoat > 0.0f)) return 1.0f;
+  ClearcoatBsdf b;
+  b.weight = clearcoat_weight(m, sp, textures);
+  b.coat = Frame(local_coat_normal(sp));
+  return 1.0f - clearcoat_reflectance(b, sp.to_local(sp.wo));
+}
 
 Bsdf make_bsdf(const Material& m, const ShadingPoint& sp, const std::vector<Texture>& textures, float eta) {
   switch (m.kind) {
@@ -59,7 +91,7 @@ Bsdf make_bsdf(const Material& m, const ShadingPoint& sp, const std::vector<Text
       b.alpha = ggx_alpha(m.roughness);
       return b;
     }
-    case MaterialKind::Pbr: return gltf_bsdf(m, sp, textures, eta);
+    case MaterialKind::Pbr: return pbr_bsdf(m, sp, textures, eta);
   }
   return DiffuseBsdf{};
 }

@@ -147,7 +147,10 @@ void WhittedIntegrator::shade(const PendingRay& pr, const ShadingPoint& sp, cons
   }
   if (sp.front || m.back_face == BackFace::Shade) {
     Rgb emission = emitted_radiance(m.emission, m.emission_texture, m_scene.textures, sp.si.uv_of(m.emission_uv));
-    if (m.emits()) emission *= light_mis_weight(pr, m_scene.light_of_object(sp.si.object), &sp.si);
+    if (m.emits()) {
+      // a clear coat lies above the emission (KHR_materials_clearcoat)
+      emission *= light_mis_weight(pr, m_scene.light_of_object(sp.si.object), &sp.si) * clearcoat_transmittance(m, sp, m_scene.textures);
+    }
 
     radiance += pr.weight * (emission + m.ambient);
   }

@@ -277,7 +277,8 @@ void Scene::commit(const AccelOptions& options) {
     object.material = shape.material;
     const Material& mat = materials[shape.material];
     object.needs_uv = mat.albedo_texture >= 0 || mat.metallic_roughness_texture >= 0 || mat.normal_texture >= 0 ||
-                      mat.emission_texture >= 0 || mat.transmission_texture >= 0;
+                      mat.emission_texture >= 0 || mat.transmission_texture >= 0 || mat.clearcoat_texture >= 0 ||
+                      mat.clearcoat_roughness_texture >= 0 || mat.clearcoat_normal_texture >= 0;
     const DMat4 m = render_from_world * shape.world_at(render.shutter_open);
     const bool moving = shutter && shape.motion.size() >= 2;
     c->motion |= moving;

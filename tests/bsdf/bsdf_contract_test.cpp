@@ -119,6 +119,159 @@ TEST(BsdfContract, EvalMatchesThePublishedFormulas) {
   EXPECT_EQ(checked, 20000);
 }
 
+/// A clear coat of weight c and GGX alpha a over base, its normal tilted 12 degrees off the base's.
+ClearcoatBsdf tilted_coat(const GltfPbrBsdf& base, float c, float a) {
+  ClearcoatBsdf b;
+  b.base = base;
+  b.weight = c;
+  b.alpha = a;
+  b.coat = Frame(glm::normalize(Vec3(0.2f, -0.08f, 1.0f)));
+  return b;
+}
+
+/// The coat's f cos from KHR_materials_clearcoat's fresnel_coat, about its normal nc:
+/// c Fc(|v.nc|) D(h.nc) G2 / (4 |v.nc|), Fc = Schlick(0.04).
+double coat_fcos(double c, double a, const DVec3& nc, const DVec3& wo, const DVec3& wi) {
+  auto about = [&](const DVec3& w) {  // w as a vector whose z is its cosine to nc (D, Lambda use only that)
+    const double z = glm::dot(w, nc);
+    return DVec3(std::sqrt(std::max(0.0, 1.0 - z * z)), 0.0, z);
+  };
+  const DVec3 o = about(wo), i = about(wi);
+  if (o.z <= 0.0 || i.z <= 0.0) return 0.0;
+  return c * schlick(0.04, o.z) * ggx_d(about(glm::normalize(wo + wi)), a) * g2(o, i, a) / (4.0 * o.z);
+}
+
+TEST(BsdfContract, ClearcoatEvalMatchesTheExtensionsLayering) {
+  Uniforms rng(91);
+  GltfPbrBsdf lambert;  // specular 0: the glTF base is pure Lambert (spec Appendix B)
+  lambert.base_color = Rgb(0.6f);
+  lambert.metallic = 0.0f;
+  lambert.specular = 0.0f;
+  lambert.alpha = 0.3f;
+  GltfPbrBsdf metal;    // metallic 1: Schlick(base colour) D G2 / (4 cos_o)
+  metal.base_color = Rgb(0.9f, 0.6f, 0.3f);
+  metal.metallic = 1.0f;
+  metal.alpha = 0.3f;
+  const ClearcoatBsdf on_lambert = tilted_coat(lambert, 0.8f, 0.2f), on_metal = tilted_coat(metal, 0.5f, 0.1f);
+  const DVec3 nc(on_lambert.coat.n);
+  for (int i = 0; i < 20000; ++i) {
+    DVec3 wo = random_direction(rng), wi = random_direction(rng);
+    wo.z = std::abs(wo.z) + 1e-3;
+    wo = glm::normalize(wo);
+    const Vec3 o(wo), w(wi);
+    auto near = [](double got, double want) { return std::abs(got - want) <= 2e-3 * std::abs(want) + 1e-6; };
+    const double fc_l = 0.8 * schlick(0.04, std::abs(glm::dot(wo, nc))), fc_m = 0.5 * schlick(0.04, std::abs(glm::dot(wo, nc)));
+    const double lambert_fcos = wo.z > 0.0 && wi.z > 0.0 ? 0.6 / M_PI * wi.z : 0.0;
+    double want = (1.0 - fc_l) * lambert_fcos + coat_fcos(0.8, 0.2, nc, wo, wi);
+    EXPECT_TRUE(near(eval(Bsdf(on_lambert), o, w).g, want)) << i << " got " << eval(Bsdf(on_lambert), o, w).g << " want " << want;
+    want = (1.0 - fc_m) * conductor_fcos(0.3, 0.3, wo, wi) + coat_fcos(0.5, 0.1, nc, wo, wi);
+    EXPECT_TRUE(near(eval(Bsdf(on_metal), o, w).b, want)) << i << " got " << eval(Bsdf(on_metal), o, w).b << " want " << want;
+  }
+}
+
+TEST(BsdfContract, ClearcoatDeltaLobesLayerTheBaseUnderTheCoatsFresnel) {
+  const Vec3 wo = incidence(40.0f);
+  const double c = std::cos(glm::radians(40.0));
+  // a smooth coat over a black, non-specular base: the coat's reflection alone, c Fc
+  GltfPbrBsdf black;
+  black.base_color = Rgb(0.0f);
+  black.metallic = 0.0f;
+  black.specular = 0.0f;
+  black.alpha = 0.5f;
+  ClearcoatBsdf b;
+  b.base = black;
+  b.weight = 0.7f;
+  DeltaLobes d = delta_lobes(Bsdf(b), wo);
+  ASSERT_EQ(d.count, 1);
+  EXPECT_NEAR(d.lobes[0].weight.g, 0.7 * schlick(0.04, c), 1e-6);
+  EXPECT_EQ(d.lobes[0].wi, Vec3(-wo.x, -wo.y, wo.z));
+  EXPECT_EQ(lobes(Bsdf(b)) & (lobe::delta | lobe::glossy), lobe::delta | lobe::glossy);  // the base's GGX is still there
+  // over a smooth plastic with the same normal: one ray, (1 - c Fc) F_base + c Fc
+  GltfPbrBsdf plastic;
+  plastic.base_color = Rgb(0.5f);
+  plastic.metallic = 0.0f;
+  plastic.alpha = 0.0f;
+  b.base = plastic;
+  d = delta_lobes(Bsdf(b), wo);
+  ASSERT_EQ(d.count, 1);
+  const double fc = 0.7 * schlick(0.04, c);
+  EXPECT_NEAR(d.lobes[0].weight.g, (1.0 - fc) * schlick(0.04, c) + fc, 1e-6);
+  // a tilted coat over smooth glass: the glass's reflection and transmission, and the coat's
+  // reflection about its own normal
+  GltfPbrBsdf glass;
+  glass.base_color = Rgb(1.0f);
+  glass.metallic = 0.0f;
+  glass.transmission = 1.0f;
+  glass.interface = GltfPbrBsdf::Interface::Volume;
+  glass.volume = DielectricBsdf{1.5f, 0.0f};
+  b = tilted_coat(glass, 0.7f, 0.0f);
+  d = delta_lobes(Bsdf(b), wo);
+  ASSERT_EQ(d.count, 3);
+  const DVec3 nc(b.coat.n);
+  const double cn = glm::dot(DVec3(wo), nc), fcn = 0.7 * schlick(0.04, cn);
+  EXPECT_NEAR(d.lobes[0].weight.g, (1.0 - fcn) * fresnel_reference(c, 1.5), 1e-5);
+  EXPECT_TRUE(d.lobes[1].lobe & lobe::transmission);
+  EXPECT_NEAR(d.lobes[1].weight.g * 1.5 * 1.5, (1.0 - fcn) * (1.0 - fresnel_reference(c, 1.5)), 1e-5);
+  EXPECT_NEAR(d.lobes[2].weight.g, fcn, 1e-6);
+  const DVec3 mirror = 2.0 * cn * nc - DVec3(wo);
+  EXPECT_NEAR(glm::length(DVec3(d.lobes[2].wi) - mirror), 0.0, 1e-6);
+}
+
+// Energy: the coat adds no energy. Its lobe reflects at most what arrives, so the directional
+// albedo lies between (1 - c Fc) E_base and (1 - c Fc) E_base + c Fc, with E_base the base's own,
+// estimated the same way; over bases that conserve energy (a mirror, a thin clear sheet) it is
+// <= 1 outright. (The glTF base's white plastic itself reflects up to 6 % more than arrives at
+// 80 degrees: the spec's diffuse (1 - F(v.h)) share is not an exact complement of its GGX lobe.)
+TEST(BsdfContract, ClearcoatOverWhiteBasesConservesEnergy) {
+  GltfPbrBsdf white;
+  white.base_color = Rgb(1.0f);
+  white.metallic = 0.0f;
+  white.alpha = 0.3f;
+  GltfPbrBsdf mirror = white;
+  mirror.metallic = 1.0f;
+  mirror.alpha = 0.0f;
+  GltfPbrBsdf clear = white;
+  clear.transmission = 1.0f;
+  clear.interface = GltfPbrBsdf::Interface::Thin;
+  clear.thin = {1.5f, 0.3f, 1.0f, Rgb(0.0f), Rgb(1.0f)};
+  const struct {
+    const char* name;
+    ClearcoatBsdf b;
+    bool conserving;
+  } cases[] = {{"rough coat on white plastic", tilted_coat(white, 1.0f, 0.2f), false},
+               {"smooth coat on white plastic", tilted_coat(white, 1.0f, 0.0f), false},
+               {"rough coat on a mirror", tilted_coat(mirror, 1.0f, 0.05f), true},
+               {"smooth coat on a thin clear sheet", tilted_coat(clear, 1.0f, 0.0f), true}};
+  for (const auto& k : cases) {
+    for (const float theta : {0.0f, 45.0f, 80.0f}) {
+      const Vec3 wo = incidence(theta);
+      // the integral of f cos over the sphere, by uniform directions, plus the delta lobes
+      auto albedo = [&](const Bsdf& b, double& sigma) {
+        Uniforms rng(test::chi2_seed(k.name) + uint32_t(theta));
+        const int n = 400000;
+        double sum = 0.0, sum2 = 0.0;
+        for (int i = 0; i < n; ++i) {
+          const double v = double(eval(b, wo, Vec3(random_direction(rng))).g) * 4.0 * M_PI;
+          sum += v;
+          sum2 += v * v;
+        }
+        sigma = std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)) / n);
+        const DeltaLobes d = delta_lobes(b, wo);
+        for (int i = 0; i < d.count; ++i) sum += double(d.lobes[i].weight.g) * n;  // thin: no 1 / eta^2
+        return sum / n;
+      };
+      double s_coat = 0.0, s_base = 0.0;
+      const double e = albedo(Bsdf(k.b), s_coat), e_base = albedo(Bsdf(k.b.base), s_base);
+      const double fc = clearcoat_reflectance(k.b, wo);
+      std::printf("%s at %g deg: albedo %.4f (base %.4f, c Fc %.4f)\n", k.name, double(theta), e, e_base, fc);
+      const double slack = 4.0 * (s_coat + s_base) + 1e-4;
+      EXPECT_LE(e, (1.0 - fc) * e_base + fc + slack) << k.name << " at " << theta;
+      EXPECT_GE(e, (1.0 - fc) * e_base - slack) << k.name << " at " << theta;
+      if (k.conserving) EXPECT_LE(e, 1.0 + 4.0 * s_coat + 1e-4) << k.name << " at " << theta;
+    }
+  }
+}
+
 // ---- sample, pdf and eval agree, for every kind --------------------------------------------
 
 struct Named {
@@ -140,6 +293,11 @@ std::vector<Named> every_kind() {
   sheet.interface = GltfPbrBsdf::Interface::Thin;
   sheet.thin = {1.5f, 0.2f, 0.7f, Rgb(0.05f), Rgb(0.5f)};
   DielectricBsdf tinted{1.33f, 0.4f, 0.8f, Rgb(0.1f, 0.0f, 0.0f), Rgb(0.9f, 0.8f, 0.7f)};
+  // a rough clear coat with its own (tilted) normal over the plastic, a smooth base, the frosted
+  // volume; and a smooth coat (a delta lobe) over the plastic, whose own lobes are sampled
+  const ClearcoatBsdf coated = tilted_coat(plastic, 0.8f, 0.15f);
+  GltfPbrBsdf smooth_plastic = plastic;
+  smooth_plastic.alpha = 0.0f;
   return {{"diffuse", DiffuseBsdf{Rgb(0.6f), Rgb(0.3f), 20.0f}, lobe::all},
           {"conductor", ConductorBsdf{Rgb(0.9f, 0.6f, 0.3f), 0.3f}, lobe::all},
           {"dielectric", tinted, lobe::all},
@@ -148,7 +306,12 @@ std::vector<Named> every_kind() {
           {"gltf_opaque_mixture", plastic, lobe::all},
           {"gltf_opaque_glossy", plastic, lobe::glossy | lobe::reflection},
           {"gltf_volume", frosted, lobe::all},
-          {"gltf_thin", sheet, lobe::all}};
+          {"gltf_thin", sheet, lobe::all},
+          {"gltf_clearcoat", coated, lobe::all},
+          {"gltf_clearcoat_glossy", coated, lobe::glossy | lobe::reflection},
+          {"gltf_clearcoat_smooth_base", tilted_coat(smooth_plastic, 0.8f, 0.15f), lobe::all},
+          {"gltf_clearcoat_volume", tilted_coat(frosted, 0.6f, 0.3f), lobe::all},
+          {"gltf_smooth_clearcoat", tilted_coat(plastic, 0.8f, 0.0f), lobe::all}};
 }
 
 TEST(BsdfContract, WeightIsEvalOverPdfAndPdfIsTheSamplesOwn) {

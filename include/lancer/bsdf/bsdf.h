@@ -2,6 +2,7 @@
 // kind keeps (lobes, eval = f cos, pdf, sample, delta lobes), in the local shading frame.
 #pragma once
 
+#include "lancer/bsdf/clearcoat.h"
 #include "lancer/bsdf/conductor.h"
 #include "lancer/bsdf/dielectric.h"
 #include "lancer/bsdf/diffuse.h"
@@ -12,7 +13,7 @@
 
 namespace lancer {
 
-using Bsdf = std::variant<DiffuseBsdf, ConductorBsdf, DielectricBsdf, ThinDielectricBsdf, GltfPbrBsdf>;
+using Bsdf = std::variant<DiffuseBsdf, ConductorBsdf, DielectricBsdf, ThinDielectricBsdf, GltfPbrBsdf, ClearcoatBsdf>;
 
 inline DeltaLobes delta_lobes(const DiffuseBsdf&, const Vec3&) { return {}; }
 

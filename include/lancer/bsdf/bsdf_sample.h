@@ -32,11 +32,11 @@ struct BsdfSample {
   explicit operator bool() const { return pdf > 0.0f; }
 };
 
-/// The delta lobes of a surface, traced by splitting (Whitted): a reflection and a transmission
-/// at most; `lobe` tells which.
+/// The delta lobes of a surface, traced by splitting (Whitted): a reflection and a transmission,
+/// and a clear coat's reflection about its own normal, at most; `lobe` tells which.
 struct DeltaLobes {
   int count = 0;
-  BsdfSample lobes[2];
+  BsdfSample lobes[3];
   void add(const Vec3& wi, const Rgb& weight, uint8_t kind) {
     if (max_component(weight) <= 0.0f) return;
     lobes[count++] = {wi, weight, 1.0f, uint8_t(kind | lobe::delta)};

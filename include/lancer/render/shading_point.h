@@ -16,6 +16,7 @@ struct ShadingPoint {
   Vec3 wo{0.0f};          // unit direction back along the ray
   bool front = true;      // wo on the front side (that of the vertex normals, else of the winding)
   Vec3 ng{0.0f}, ns{0.0f};  // geometric and shading normal (after the normal map), turned to wo's side
+  Vec3 coat_ns{0.0f};     // a clear coat's normal (its own normal map, else the vertex normal), on wo's side
   Frame frame;            // the BSDF's local frame: around ns, or around ng when wo is below ns
   Vec3 p_shadow{0.0f};    // shadow-ray origin: Hanika's lifted point on the front of smooth meshes, else p
 
@@ -24,7 +25,7 @@ struct ShadingPoint {
   Vec3 to_world(const Vec3& w) const { return frame.to_world(w); }
 };
 
-/// The shading point of hit si seen along -wo, for material m (its normal map, if any).
+/// The shading point of hit si seen along -wo, for material m (its normal maps, if any).
 /// terminator_fix = false keeps shadow rays at p (for comparison).
 ShadingPoint make_shading_point(const SurfaceInteraction& si, const Vec3& wo, const Material& m,
                                 const std::vector<Texture>& textures, bool terminator_fix = true);

@@ -20,7 +20,11 @@ inline bool is_medium_boundary(const Material& m) {
   return m.kind == MaterialKind::Dielectric || (m.kind == MaterialKind::Pbr && m.transmission > 0.0f && !m.thin_walled);
 }
 
-/// The BSDF of m at sp; eta = eta_t / eta_i of the crossing for medium boundaries (else unused).
+/// What a clear coat lets through at sp towards wo, 1 - c Fc: it dims the emission below it
+/// (KHR_materials_clearcoat); 1 without a coat.
+float clearcoat_transmittance(const Material& m, const ShadingPoint& sp, const std::vector<Texture>& textures);
+
+/// The BSDF of m at sp (a ClearcoatBsdf over the glTF one when m has a coat there); eta = eta_t / eta_i of the crossing for medium boundaries (else unused).
 Bsdf make_bsdf(const Material& m, const ShadingPoint& sp, const std::vector<Texture>& textures, float eta);
 
 }  // namespace lancer

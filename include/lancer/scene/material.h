@@ -67,6 +67,15 @@ struct Material {
   int32_t normal_texture = -1;            // the mesh's tangents follow normal_uv's set and transform
   UvMapping normal_uv;
   float normal_scale = 1.0f;
+  float clearcoat = 0.0f;                 // KHR_materials_clearcoat: factor x texture R
+  int32_t clearcoat_texture = -1;
+  UvMapping clearcoat_uv;
+  float clearcoat_roughness = 0.0f;       // perceptual: factor x texture G
+  int32_t clearcoat_roughness_texture = -1;
+  UvMapping clearcoat_roughness_uv;
+  int32_t clearcoat_normal_texture = -1;  // the coat's own normal map (none: the vertex normal)
+  UvMapping clearcoat_normal_uv;
+  float clearcoat_normal_scale = 1.0f;
   AlphaMode alpha_mode = AlphaMode::Opaque;
   float alpha = 1.0f;
   float alpha_cutoff = 0.5f;

@@ -27,7 +27,7 @@ using gltf::Context;
 const std::set<std::string> supported_extensions = {
     "KHR_lights_punctual",        "KHR_materials_transmission",      "KHR_materials_ior",
     "KHR_materials_volume",       "KHR_materials_emissive_strength", "KHR_materials_specular",
-    "KHR_texture_transform",      "KHR_mesh_quantization",
+    "KHR_texture_transform",      "KHR_mesh_quantization",           "KHR_materials_clearcoat",
 };
 
 tinygltf::Model read_model(const std::string& path, const GltfOptions& options, const std::string* bytes = nullptr,

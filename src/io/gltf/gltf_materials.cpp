@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -97,12 +98,28 @@ uint32_t material_for(Context& c, int index) {
     TextureRef transmission;
     const tinygltf::Value* tx = ext(g.extensions, "KHR_materials_transmission");
     if (tx && tx->Has("transmissionTexture")) transmission = texture_ref(tx->Get("transmissionTexture"));
+    // KHR_materials_clearcoat: intensity (R), roughness (G) and the coat's own normal map
+    TextureRef coat, coat_roughness, coat_normal;
+    const tinygltf::Value* cc = ext(g.extensions, "KHR_materials_clearcoat");
+    if (cc && cc->IsObject()) {
+      m.clearcoat = float(std::clamp(ext_number(*cc, "clearcoatFactor", 0.0), 0.0, 1.0));
+      m.clearcoat_roughness = float(std::clamp(ext_number(*cc, "clearcoatRoughnessFactor", 0.0), 0.0, 1.0));
+      if (m.clearcoat > 0.0f) {  // "if clearcoatFactor is zero, the whole clearcoat layer is disabled"
+        if (cc->Has("clearcoatTexture")) coat = texture_ref(cc->Get("clearcoatTexture"));
+        if (cc->Has("clearcoatRoughnessTexture")) coat_roughness = texture_ref(cc->Get("clearcoatRoughnessTexture"));
+        if (cc->Has("clearcoatNormalTexture")) {
+          coat_normal = texture_ref(cc->Get("clearcoatNormalTexture"));
+          m.clearcoat_normal_scale = float(ext_number(cc->Get("clearcoatNormalTexture"), "scale", 1.0));
+        }
+      }
+    }
     if (g.emissiveFactor.size() == 3) {
       m.emission = Rgb(float(g.emissiveFactor[0]), float(g.emissiveFactor[1]), float(g.emissiveFactor[2]));
     }
     if (!m.emits()) emissive.texture = -1;  // a texture times black
     bool more_than_two = false;
-    c.material_texcoords[index] = assign_uv_sets({&base, &mr, &normal, &emissive, &transmission}, more_than_two);
+    c.material_texcoords[index] = assign_uv_sets({&base, &mr, &normal, &emissive, &transmission, &coat, &coat_roughness, &coat_normal},
+                                                  more_than_two);
     if (more_than_two) {
       warn_once("gltf-texcoord", fmt::format("{}: {} reads more than two uv sets; lancer keeps the two lowest "
                                              "(the others read the first)", c.file, at));
@@ -120,6 +137,12 @@ uint32_t material_for(Context& c, int index) {
     m.emission_uv = emissive.mapping;
     m.transmission_texture = texture_for(c, transmission.texture, false, at + " transmissionTexture");
     m.transmission_uv = transmission.mapping;
+    m.clearcoat_texture = texture_for(c, coat.texture, false, at + " clearcoatTexture");
+    m.clearcoat_uv = coat.mapping;
+    m.clearcoat_roughness_texture = texture_for(c, coat_roughness.texture, false, at + " clearcoatRoughnessTexture");
+    m.clearcoat_roughness_uv = coat_roughness.mapping;
+    m.clearcoat_normal_texture = texture_for(c, coat_normal.texture, false, at + " clearcoatNormalTexture");
+    m.clearcoat_normal_uv = coat_normal.mapping;
     if (g.alphaMode == "MASK") m.alpha_mode = AlphaMode::Mask;
     else if (g.alphaMode == "BLEND") m.alpha_mode = AlphaMode::Blend;
     m.alpha_cutoff = float(g.alphaCutoff);

@@ -38,6 +38,13 @@ std::vector<Vec4> read_colors(Context& c, int a, size_t nv, const std::string& a
   return out;
 }
 
+/// The uv mapping the mesh's tangents follow: the normal map's, else the clear coat's normal
+/// map's (the extension says both SHOULD read the same uvs); none without a normal map.
+const UvMapping* tangent_mapping(const Material& m) {
+  if (m.normal_texture >= 0) return &m.normal_uv;
+  return m.clearcoat_normal_texture >= 0 ? &m.clearcoat_normal_uv : nullptr;
+}
+
 }  // namespace
 
 std::string primitive_where(const Context& c, int mesh, int primitive) {
@@ -86,18 +93,18 @@ TriangleMesh read_primitive(Context& c, int mesh_index, int prim_index) {
   }
   mesh.indices.resize(mesh.indices.size() / 3 * 3);
   const Material& m = c.scene.materials[material];
-  if (m.normal_texture >= 0 && attribute(p, "TANGENT") >= 0) {
+  if (const UvMapping* tangent_uv = tangent_mapping(m); tangent_uv && attribute(p, "TANGENT") >= 0) {
     const std::vector<float> t = read_floats(c.model, attribute(p, "TANGENT"), 4, c.file);
     same_count(t.size() / 4, "TANGENT");
     for (size_t i = 0; i + 3 < t.size(); i += 4) mesh.tangents.emplace_back(t[i], t[i + 1], t[i + 2], t[i + 3] < 0 ? -1.0f : 1.0f);
-    transform_tangents(mesh, m.normal_uv);
+    transform_tangents(mesh, *tangent_uv);
   }
   return mesh;
 }
 
 void finish_tangents(const Context& c, TriangleMesh& mesh, uint32_t material) {
   const Material& m = c.scene.materials[material];
-  if (m.normal_texture >= 0 && mesh.tangents.empty()) generate_tangents(mesh, m.normal_uv);
+  if (const UvMapping* tangent_uv = tangent_mapping(m); tangent_uv && mesh.tangents.empty()) generate_tangents(mesh, *tangent_uv);
 }
 
 uint32_t primitive_mesh(Context& c, int mesh_index, int prim_index) {
