@@ -3,7 +3,8 @@
 // constant environment L a coat over a black, non-specular base shows c Fc(wo.nc) L where it is
 // smooth (the delta reflection sees L), c Fc(wo.nc) E(wo) L where it is rough (E = the GGX lobe's
 // directional albedo, integrated here by quadrature), with nc the coat's normal map and never the
-// base's. Correctness kind: closed forms from the scene description; no golden images.
+// base's; KHR_materials_sheen's warning. Correctness kind: closed forms from the scene
+// description; no golden images.
 #include "support/gltf_render.h"
 #include "support/test_scenes.h"
 
@@ -160,6 +161,26 @@ TEST(GltfClearcoat, RoughCoatReflectsItsFresnelTimesTheGgxAlbedoOfTheEnvironment
   const double want = c * schlick(0.04, wo_view.z) * ggx_albedo(wo_view, roughness * roughness) * env_radiance;
   // light and lobe samples of a constant environment, combined by MIS: noisy per pixel, unbiased
   EXPECT_NEAR(mean(img), want, 0.01 * want);
+}
+
+// KHR_materials_sheen is not rendered (docs/gltf.md): the file loads, the material is its base,
+// and one warning says the sheen is left out.
+TEST(GltfSheen, IsLeftOutWithAWarningThatSaysSo) {
+  const std::string dir = test::temp_dir("gltf-sheen");
+  GltfFixture f;
+  f.j["materials"].push_back({{"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.4, 0.6, 1}}}},
+                              {"extensions", {{"KHR_materials_sheen", {{"sheenColorFactor", {1, 1, 1}}, {"sheenRoughnessFactor", 0.5}}}}}});
+  f.root({{"mesh", f.quad_mesh({{"TEXCOORD_0", f.floats(corner_uvs, "VEC2")}}, 0)}});
+  f.j["extensionsUsed"] = {"KHR_materials_sheen"};
+  const std::string path = dir + "/sheen.gltf";
+  test::write_file(path, f.text());
+  testing::internal::CaptureStderr();
+  const Scene s = load_gltf(path);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("KHR_materials_sheen is not rendered"), std::string::npos) << err;
+  ASSERT_EQ(s.materials.size(), 1u);
+  EXPECT_EQ(s.materials[0].albedo, Rgb(0.2f, 0.4f, 0.6f));
+  EXPECT_EQ(s.materials[0].clearcoat, 0.0f);
 }
 
 }  // namespace

@@ -60,7 +60,14 @@ tinygltf::Model read_model(const std::string& path, const GltfOptions& options, 
     warn_once("gltf-required-" + e, fmt::format("{}: ignoring required extension {}", path, e));
   }
   for (const std::string& e : model.extensionsUsed) {
-    if (!supported_extensions.count(e)) warn_once("gltf-ext-" + e, fmt::format("{}: extension {} is not supported (ignored)", path, e));
+    if (supported_extensions.count(e)) continue;
+    if (e == "KHR_materials_sheen") {
+      // a cloth-like rim on top of the base: without it a material renders as its base alone
+      warn_once("gltf-sheen", fmt::format("{}: KHR_materials_sheen is not rendered: its materials show their base without "
+                                          "the sheen layer (docs/gltf.md)", path));
+      continue;
+    }
+    warn_once("gltf-ext-" + e, fmt::format("{}: extension {} is not supported (ignored)", path, e));
   }
   return model;
 }
