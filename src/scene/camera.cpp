@@ -6,6 +6,20 @@
 
 namespace lancer {
 
+void frame_box(Camera& cam, const DVec3& lo, const DVec3& hi, double aspect) {
+  const DVec3 centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+  const double tan_y = std::tan(glm::radians(0.5 * double(cam.fov_y_degrees))) / 1.05, tan_x = tan_y * aspect;
+  // a corner (dx, dy, dz) from the centre is in view when |dx| <= tan_x (d - dz) and |dy| <= tan_y (d - dz)
+  double distance = 0.0;
+  for (const double dz : {-half.z, half.z}) distance = std::max(distance, dz + std::max(half.x / tan_x, half.y / tan_y));
+  // and the camera stays outside the box
+  distance = std::max(distance, half.z + 1e-3 * std::max(glm::length(half), 1e-6));
+  cam.projection = Projection::Perspective;
+  cam.position = centre + DVec3(0.0, 0.0, distance);
+  cam.look_at = centre;
+  cam.up = DVec3(0.0, 1.0, 0.0);
+}
+
 CameraRays::CameraRays(const Camera& camera, int width, int height) {
   const DVec3 forward = glm::normalize(camera.look_at - camera.position);
   const DVec3 right = glm::normalize(glm::cross(forward, camera.up));

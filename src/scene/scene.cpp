@@ -228,10 +228,11 @@ Mat4 motion_transform(const std::vector<InstanceStep>& steps, float t) {
 
 void Scene::commit(const AccelOptions& options) {
   auto c = std::make_unique<Compiled>(options);
+  const Bounds3 bounds = summary().bounds;
+  if (camera.frame_scene && !bounds.empty() && render.height > 0) frame_box(camera, bounds.lo, bounds.hi, double(render.width) / render.height);
   c->origin = camera.motion.empty() ? camera.position : camera.motion.front().position;
   // a camera far from a small scene (1e4 times its size): render space is centred on the scene,
   // so the geometry keeps its float precision, and camera rays start near it
-  const Bounds3 bounds = summary().bounds;
   bool far_camera = false;
   if (!bounds.empty() && camera.motion.empty()) {
     const DVec3 centre = 0.5 * (bounds.lo + bounds.hi);

@@ -16,6 +16,8 @@
 namespace lancer {
 namespace {
 
+using nlohmann::json;
+
 using test::GltfFixture;
 
 Scene load(const GltfFixture& f, const std::string& name, GltfOptions options = {}) {
@@ -145,6 +147,37 @@ TEST(GltfCameras, OrthographicAndSelectionByNameOrIndex) {
   GltfOptions missing;
   missing.camera = "nope";
   EXPECT_THROW(load(f, "c3", missing), SceneError);
+}
+
+// Geometry (closed form from the scene: where the quad must project): a file without a camera
+// gets one that frames the whole model in the image whatever its aspect, set after loading as the
+// command line does (--width alone on a square default once cut a wide model off at the sides).
+TEST(GltfCameras, FramingCameraFitsTheModelInTallAndWideImages) {
+  test::GltfFixture f;
+  f.j["materials"].push_back({{"pbrMetallicRoughness", {{"baseColorFactor", {0, 0, 0, 1}}}}, {"emissiveFactor", {1, 1, 1}}});
+  f.root({{"mesh", f.quad_mesh(json::object(), 0)}, {"scale", {3, 1, 1}}});  // 6 x 2, emitting 1 on black
+  for (const auto [w, h] : {std::pair{64, 128}, std::pair{128, 64}, std::pair{96, 96}}) {
+    GltfOptions options;
+    options.default_lights = false;
+    Scene s = parse_gltf(f.text(), "framing.gltf", "", options);
+    EXPECT_TRUE(s.camera.frame_scene);
+    s.render.width = w;
+    s.render.height = h;
+    s.render.spp = 4;
+    s.commit();
+    const std::vector<float> rgb = render_image(s, render_options_for(s.render)).film.rgb();
+    int x0 = w, x1 = -1, y0 = h, y1 = -1;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (rgb[(size_t(y) * w + x) * 3] > 0.5f) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
+    // inside the image with a margin, and filling the tighter side (the quad's 3:1 is wider than any of these)
+    EXPECT_GT(x0, 0);
+    EXPECT_LT(x1, w - 1);
+    EXPECT_GT(y0, 0);
+    EXPECT_LT(y1, h - 1);
+    EXPECT_GE(x1 - x0 + 1, int(0.85 * w));
+  }
 }
 
 TEST(GltfLights, PunctualLightsFollowNodesAndTheSpotFormula) {

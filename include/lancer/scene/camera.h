@@ -35,7 +35,15 @@ struct Camera {
   float focus_distance = 0.0f;   // along the view axis; 0 = the distance to look_at
   int blades = 0;                // polygonal aperture with this many blades; 0 = round
   std::vector<CameraKey> motion;  // poses over the shutter (sorted by time); empty = static
+  /// A framing camera (the glTF loader's, for files without one): Scene::commit() moves it along
+  /// +z so that the scene's bounds fill the image, whatever its size turns out to be.
+  bool frame_scene = false;
 };
+
+/// Places cam (perspective, looking along -z at the box's centre, fov_y_degrees kept) on the +z
+/// side of the box [lo, hi] at the distance where all eight corners are inside the image of
+/// aspect width / height, with a 5 % margin on the tighter side.
+void frame_box(Camera& cam, const DVec3& lo, const DVec3& hi, double aspect);
 
 /// Generates primary rays in render space, where the camera sits at the origin.
 class CameraRays {

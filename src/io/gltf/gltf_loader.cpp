@@ -195,17 +195,16 @@ void read_nodes(Context& c, const DMat4& world_from_file) {
   opaque_when_fully_covered(c);
 }
 
-/// A camera on the +z side of the bounding box, framing it with a 40 degree field of view.
+/// A camera on the +z side of the bounding box with a 40 degree vertical field of view, framing
+/// it in the image: placed here for a square image, and again by Scene::commit() for the image's
+/// real size (the command line may set it after loading).
 Camera framing_camera(const Scene& scene) {
   const Bounds3 b = scene.summary().bounds;
   Camera cam;
   if (b.empty()) return cam;
-  const DVec3 centre = 0.5 * (b.lo + b.hi);
-  const double radius = std::max(0.5 * glm::length(b.hi - b.lo), 1e-6);
-  const double distance = radius / std::sin(glm::radians(20.0)) * 1.05;
-  cam.position = centre + DVec3(0.0, 0.0, distance);
-  cam.look_at = centre;
   cam.fov_y_degrees = 40.0f;
+  frame_box(cam, b.lo, b.hi, 1.0);
+  cam.frame_scene = true;
   return cam;
 }
 
