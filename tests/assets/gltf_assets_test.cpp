@@ -139,11 +139,12 @@ TEST(GltfAssets, EveryModelMirroredAsAWholeRendersItsMirrorImage) {
     if (skip) continue;
     const Film b = load(true, skip);
     // pixel by pixel: with delta lights only and the same sample grid in every pixel, the two
-    // images agree but for rounding at silhouettes and texel edges (at most 12 pixels of 2304 in
-    // these models); a handedness error (a normal map's relief inverted, a face culled on the
-    // wrong side) changes 140-300 of them (measured with the bitangent flip of mirrored
-    // transforms undone). BLEND coverage is hashed per ray, so models with BLEND materials are
-    // left out of the count.
+    // images agree but for rounding at silhouettes and texel edges (at most 37 pixels of 2304 in
+    // these models, NormalTangentTest, now that the framing camera fills the image with the
+    // model); a handedness error (a normal map's relief inverted, a face culled on the wrong
+    // side) changes 315-382 of them in the normal-map models (measured with the bitangent flip
+    // of mirrored transforms undone). BLEND coverage is hashed per ray, so models with BLEND
+    // materials are left out of the count.
     double mean = 0.0;
     for (float v : a.rgb()) mean += v;
     mean /= double(a.rgb().size());
@@ -162,7 +163,7 @@ TEST(GltfAssets, EveryModelMirroredAsAWholeRendersItsMirrorImage) {
           for (int c = 0; c < flipped.channel_count(); ++c) flipped.at(x, y, c) = b.to_image().at(flipped.width - 1 - x, y, c);
       write_image((fs::temp_directory_path() / "mirror-b.exr").string(), flipped, {}, 0.0f);
     }
-    EXPECT_LE(bad, 23) << "pixels (of 2304) that differ from the mirror image";
+    EXPECT_LE(bad, 60) << "pixels (of 2304) that differ from the mirror image";
     ++compared;
   }
   set_warnings_enabled(true);
