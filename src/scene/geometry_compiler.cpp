@@ -199,7 +199,8 @@ void GeometryCompiler::add(const Shape& shape) {
   object.material = shape.material;
   const Material& mat = m_scene.materials[shape.material];
   object.needs_uv = mat.albedo_texture >= 0 || mat.metallic_roughness_texture >= 0 || mat.normal_texture >= 0 ||
-                    mat.emission_texture >= 0 || mat.transmission_texture >= 0;
+                    mat.emission_texture >= 0 || mat.transmission_texture >= 0 || mat.clearcoat_texture >= 0 ||
+                    mat.clearcoat_roughness_texture >= 0 || mat.clearcoat_normal_texture >= 0;
   const DMat4 m = m_render_from_world * shape.world_at(m_scene.render.shutter_open);
   if (m_shutter && shape.motion.size() >= 2) add_moving(id, shape, object);
   else if (shape.kind == GeometryKind::Mesh) add_mesh(id, shape, m, object);
