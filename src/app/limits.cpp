@@ -28,7 +28,7 @@ void check_render_limits(const Scene& scene, bool track_variance) {
     throw UsageError(fmt::format("{}x{} at {} spp is {:.3g} samples: more than lancer counts (2^50)", rs.width, rs.height,
                                  rs.spp, double(pixels) * rs.spp));
   }
-  // film: weighted RGB sums and weights (x2 for a pass film), plus the variance sums
+  // film: weighted RGB sums and weights (x2: the copy that undoes an abandoned pass), plus the variance sums
   const uint64_t film = pixels * (16 + 16 + (track_variance ? 52 : 0));
   // geometry: vertices, indices and Embree's BVH, about 200 bytes per triangle
   const SceneSummary s = scene.summary();

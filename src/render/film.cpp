@@ -53,29 +53,15 @@ Image Film::to_image() const {
   return img;
 }
 
-void Film::add_film(const Film& pass) {
-  for (size_t i = 0; i < m_sum.size(); ++i) {
-    m_sum[i] += pass.m_sum[i];
-    m_weight[i] += pass.m_weight[i];
-  }
-  if (!m_sum_sq.empty() && !pass.m_sum_sq.empty()) {
-    for (size_t i = 0; i < m_sum_sq.size(); ++i) {
-      m_sum_sq[i] += pass.m_sum_sq[i];
-      m_sum_plain[i] += pass.m_sum_plain[i];
-      m_count[i] += pass.m_count[i];
-    }
-  }
-}
-
 Image Film::to_state_image() const {
   Image img = to_image();
   const size_t n = size_t(m_width) * m_height, base = img.channels.size();
   std::vector<std::string> extra = {"state.sum.R", "state.sum.G", "state.sum.B", "state.weight"};
   if (tracks_variance()) {
-    // double sums as hi + lo float pairs keep them exact
+    // double sums as hi + mid + lo floats (72 bits of mantissa) keep them exact
     for (const char* c : {"R", "G", "B"}) {
-      for (const char* part : {"hi", "lo"}) extra.push_back(std::string("state.sumsq.") + c + "." + part);
-      for (const char* part : {"hi", "lo"}) extra.push_back(std::string("state.sumplain.") + c + "." + part);
+      for (const char* part : {"hi", "mid", "lo"}) extra.push_back(std::string("state.sumsq.") + c + "." + part);
+      for (const char* part : {"hi", "mid", "lo"}) extra.push_back(std::string("state.sumplain.") + c + "." + part);
     }
     extra.push_back("state.count");
   }
@@ -88,7 +74,9 @@ Image Film::to_state_image() const {
       for (int c = 0; c < 3; ++c) {
         for (double v : {m_sum_sq[i][c], m_sum_plain[i][c]}) {
           const float hi = float(v);
-          pixels.insert(pixels.end(), {hi, float(v - double(hi))});
+          const double rest = v - double(hi);
+          const float mid = float(rest);
+          pixels.insert(pixels.end(), {hi, mid, float(rest - double(mid))});
         }
       }
       pixels.push_back(float(m_count[i]));
@@ -109,6 +97,17 @@ bool Film::from_state(const Image& img, Film& film) {
   if (s < 0 || sg < 0 || sb < 0 || w < 0) return false;
   const bool variance = index("state.count") >= 0;
   film = Film(img.width, img.height, variance);
+  // the channels of each double sum (hi, mid, lo; files before mid existed have hi and lo)
+  int parts[2][3][3];
+  for (int c = 0; c < 3; ++c) {
+    const std::string ch(1, "RGB"[c]);
+    for (int k = 0; k < 2; ++k) {
+      const std::string base = std::string(k == 0 ? "state.sumsq." : "state.sumplain.") + ch;
+      parts[k][c][0] = index(base + ".hi"), parts[k][c][1] = index(base + ".mid"), parts[k][c][2] = index(base + ".lo");
+      if (variance && (parts[k][c][0] < 0 || parts[k][c][2] < 0)) return false;
+    }
+  }
+  const int count = index("state.count");
   const size_t nc = img.channels.size();
   for (size_t i = 0; i < size_t(img.width) * img.height; ++i) {
     const float* p = &img.pixels[i * nc];
@@ -116,11 +115,13 @@ bool Film::from_state(const Image& img, Film& film) {
     film.m_weight[i] = p[w];
     if (variance) {
       for (int c = 0; c < 3; ++c) {
-        const std::string ch(1, "RGB"[c]);
-        film.m_sum_sq[i][c] = double(p[index("state.sumsq." + ch + ".hi")]) + double(p[index("state.sumsq." + ch + ".lo")]);
-        film.m_sum_plain[i][c] = double(p[index("state.sumplain." + ch + ".hi")]) + double(p[index("state.sumplain." + ch + ".lo")]);
+        for (int k = 0; k < 2; ++k) {
+          const int* q = parts[k][c];
+          const double v = double(p[q[0]]) + (q[1] >= 0 ? double(p[q[1]]) : 0.0) + double(p[q[2]]);
+          (k == 0 ? film.m_sum_sq : film.m_sum_plain)[i][c] = v;
+        }
       }
-      film.m_count[i] = uint32_t(p[index("state.count")]);
+      film.m_count[i] = uint32_t(p[count]);
     }
   }
   return true;

@@ -71,25 +71,28 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   const int margin = own_pixel_only ? 0 : int(std::ceil(filter.radius - 0.5f));
 
   int s_begin = 0, s_end = 0;  // the current pass's sample range
-  Film pass_film;
+  Film& film = out.film;        // tiles add straight into it: each pixel belongs to one tile
+  auto stopped_now = [&] { return options.stop && options.stop->load(std::memory_order_relaxed) >= 2; };
   auto render_tile = [&](int t) {
-    if (options.stop && options.stop->load() >= 2) return;  // abandon the pass
+    if (stopped_now()) return;  // abandon the pass
     ThreadState& state = states.local();
     if (options.record_rays) set_thread_ray_recorder(&state.recorder);
     Sampler sampler(options.sampler, rs.spp, rs.seed);
     const int x0 = std::max(cx0, (tx_first + t % tiles_x) * tile), y0 = std::max(cy0, (ty_first + t / tiles_x) * tile);
     const int x1 = std::min((tx_first + t % tiles_x + 1) * tile, cx1), y1 = std::min((ty_first + t / tiles_x + 1) * tile, cy1);
+    // the per-sample lambdas are forced inline: out of line they cost 15 to 30 instructions per
+    // sample (callgrind), about 10 % of this loop's own work
     // the film's share of one sample: its own pixel, or every pixel of the tile its filter reaches
-    auto accumulate = [&](int sx, int sy, float px, float py, bool inside, Rgb l) {
+    auto accumulate = [&](int sx, int sy, float px, float py, bool inside, Rgb l) __attribute__((always_inline)) {
       if (!is_finite(l)) {
         if (inside) ++state.counts.nonfinite_samples;
         l = Rgb(0.0f);
       }
       if (own_pixel_only) {
-        pass_film.add(sx - cx0, sy - cy0, l);
+        film.add(sx - cx0, sy - cy0, l);
         return;
       }
-      if (inside) pass_film.add_to_variance(sx - cx0, sy - cy0, l);
+      if (inside) film.add_to_variance(sx - cx0, sy - cy0, l);
       const int tx0 = std::max(x0, int(std::floor(px - filter.radius - 0.5f)));
       const int tx1 = std::min(x1 - 1, int(std::ceil(px + filter.radius - 0.5f)));
       const int ty0 = std::max(y0, int(std::floor(py - filter.radius - 0.5f)));
@@ -97,7 +100,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
       for (int ty = ty0; ty <= ty1; ++ty) {
         for (int tx = tx0; tx <= tx1; ++tx) {
           const float w = filter.eval(float(tx) + 0.5f - px, float(ty) + 0.5f - py);
-          if (w != 0.0f) pass_film.add_weighted(tx - cx0, ty - cy0, l, w);
+          if (w != 0.0f) film.add_weighted(tx - cx0, ty - cy0, l, w);
         }
       }
     };
@@ -112,7 +115,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
     RawHit hits[16];
     bool hit[16];
     int queued = 0;
-    auto flush = [&] {
+    auto flush = [&]() __attribute__((always_inline)) {
       if (queued == 0) return;
       scene.accel().intersect16(rays, queued, hits, hit);
       for (int i = 0; i < queued; ++i) {
@@ -123,26 +126,35 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
       }
       queued = 0;
     };
-    // source pixels in raster order, then samples in index order: each target pixel receives its
-    // contributions in the same order whatever the tile size, so images are bit-identical
-    for (int sy = std::max(0, y0 - margin); sy < std::min(rs.height, y1 + margin); ++sy) {
-      for (int sx = std::max(0, x0 - margin); sx < std::min(rs.width, x1 + margin); ++sx) {
-        const bool inside = sx >= x0 && sx < x1 && sy >= y0 && sy < y1;
-        for (int s = s_begin; s < s_end; ++s) {
-          sampler.start(sx, sy, s);
-          const Vec2 jitter = sampler.get_2d_at(Sampler::pixel_dimension);
-          const float px = float(sx) + jitter.x, py = float(sy) + jitter.y;
-          // lens and time samples only for scenes that use them
-          const Vec2 lens = camera.has_aperture() ? sampler.get_2d_at(Sampler::lens_dimension) : Vec2(0.5f);
-          const float time = moving ? sampler.get_1d_at(Sampler::time_dimension) : 0.0f;
-          const Ray ray = camera.generate(px, py, lens, time);
-          if (packets) {
-            batch[queued] = {sx, sy, s, px, py, inside};
-            rays[queued] = ray;
-            if (++queued == 16) flush();
-            continue;
-          }
-          accumulate(sx, sy, px, py, inside, state.integrator.li(ray, sampler, state.counts, state.stack));
+    auto trace = [&](int sx, int sy, int s, bool inside) __attribute__((always_inline)) {
+      sampler.start(sx, sy, s);
+      const Vec2 jitter = sampler.get_2d_at(Sampler::pixel_dimension);
+      const float px = float(sx) + jitter.x, py = float(sy) + jitter.y;
+      // lens and time samples only for scenes that use them
+      const Vec2 lens = camera.has_aperture() ? sampler.get_2d_at(Sampler::lens_dimension) : Vec2(0.5f);
+      const float time = moving ? sampler.get_1d_at(Sampler::time_dimension) : 0.0f;
+      const Ray ray = camera.generate(px, py, lens, time);
+      if (packets) {
+        batch[queued] = {sx, sy, s, px, py, inside};
+        rays[queued] = ray;
+        if (++queued == 16) flush();
+        return;
+      }
+      accumulate(sx, sy, px, py, inside, state.integrator.li(ray, sampler, state.counts, state.stack));
+    };
+    // each target pixel receives its contributions in one order whatever the tile size and the
+    // passes: by sample index, and for one sample index by source pixel in raster order
+    const int ry0 = std::max(0, y0 - margin), ry1 = std::min(rs.height, y1 + margin);
+    const int rx0 = std::max(0, x0 - margin), rx1 = std::min(rs.width, x1 + margin);
+    if (own_pixel_only) {
+      // a pixel only receives its own samples: pixel by pixel, samples in index order
+      for (int sy = ry0; sy < ry1 && !stopped_now(); ++sy)
+        for (int sx = rx0; sx < rx1; ++sx)
+          for (int s = s_begin; s < s_end; ++s) trace(sx, sy, s, true);
+    } else {
+      for (int s = s_begin; s < s_end && !stopped_now(); ++s) {
+        for (int sy = ry0; sy < ry1; ++sy) {
+          for (int sx = rx0; sx < rx1; ++sx) trace(sx, sy, s, sx >= x0 && sx < x1 && sy >= y0 && sy < y1);
         }
       }
     }
@@ -162,24 +174,34 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
 
   const int threads = options.threads > 0 ? options.threads : tbb::task_arena::automatic;
   tbb::task_arena arena(threads);
-  const int pass = options.pass_spp > 0 ? options.pass_spp : std::max(1, (rs.spp + 7) / 8);
   int spp_done = 0;
   if (options.resume_film && options.resume_spp > 0) {
-    out.film = *options.resume_film;
-    spp_done = options.resume_spp;
+    film = *options.resume_film;
+    spp_done = std::min(options.resume_spp, rs.spp);
   }
-  // passes always start at multiples of `pass` (a resumed film ends on a pass boundary)
+  Film kept;  // the film before the current pass (when it holds samples), restored if the pass is abandoned
+  int pass = 1;
   while (spp_done < rs.spp) {
     if (options.stop && options.stop->load() >= 1) break;
+    const int size = options.pass_spp > 0 ? options.pass_spp : pass;
     s_begin = spp_done;
-    s_end = std::min(rs.spp, (spp_done / pass + 1) * pass);
-    pass_film = Film(out.film.width(), out.film.height(), options.track_variance);
+    s_end = int(std::min<int64_t>(rs.spp, int64_t(spp_done) + size));
+    if (options.stop && spp_done > 0) kept = film;
     tiles_done = 0;
+    const auto pass_start = Clock::now();
     arena.execute([&] { tbb::parallel_for(0, tile_count, render_tile); });
-    if (options.stop && options.stop->load() >= 2) break;  // the unfinished pass is dropped
-    out.film.add_film(pass_film);
+    if (stopped_now()) {
+      // the unfinished pass is dropped
+      film = spp_done > 0 ? std::move(kept) : Film(film.width(), film.height(), options.track_variance);
+      break;
+    }
     spp_done = s_end;
-    if (options.on_pass) options.on_pass(out.film, spp_done);
+    ++out.passes;
+    // the next pass: twice this one, but no longer than about pass_seconds at this one's pace
+    const double seconds = std::max(1e-6, std::chrono::duration<double>(Clock::now() - pass_start).count());
+    const double fits = double(s_end - s_begin) * options.pass_seconds / seconds;
+    pass = int(std::clamp(std::min(2.0 * (s_end - s_begin), fits), 1.0, double(1 << 20)));
+    if (options.on_pass) options.on_pass(film, spp_done);
   }
   out.spp_done = spp_done;
   out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -187,7 +209,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
     out.counts += s.counts;
     if (options.record_rays) out.rays.push_back(std::move(s.recorder));
   }
-  if (options.progress) options.progress(1.0);
+  if (options.progress) options.progress(double(spp_done) / rs.spp);
   return out;
 }
 

@@ -55,9 +55,6 @@ class Film {
   /// Channels R, G, B (and variance.R, variance.G, variance.B when tracked).
   Image to_image() const;
 
-  /// Adds another film's sums (a finished rendering pass) to this one.
-  void add_film(const Film& pass);
-
   /// to_image() plus the raw sums (state.* channels), from which from_state restores the film
   /// exactly: what a checkpoint or interrupted render stores so that --resume can go on.
   Image to_state_image() const;

@@ -26,11 +26,15 @@ struct RenderOptions {
   /// depend only on (pixel, sample, seed), so crops assemble into the full-frame image exactly.
   int crop_x0 = 0, crop_x1 = 0, crop_y0 = 0, crop_y1 = 0;
   IntegratorOptions integrator;
-  /// Called with the fraction done, at most every 100 ms, from one thread at a time.
+  /// Called with the fraction of the samples done (resumed ones included), at most every 100 ms,
+  /// from one thread at a time, and once at the end with the fraction really done.
   std::function<void(double)> progress;
 
-  // progressive rendering: passes of pass_spp samples per pixel (0 = about spp / 8); the film is
-  // the same as one pass would give, bit for bit, for the same pass_spp
+  // progressive rendering: the first pass takes 1 sample per pixel and each next pass twice as
+  // many as the one before, capped so that a pass lasts about pass_seconds (pass_spp > 0: passes
+  // of that fixed size). Every pixel adds its contributions in sample order whatever the passes,
+  // so the film does not depend on where passes begin and end, bit for bit.
+  double pass_seconds = 0.5;
   int pass_spp = 0;
   /// 0 = render on; 1 = stop after the current pass; 2 = abandon the current pass now.
   const std::atomic<int>* stop = nullptr;
@@ -48,6 +52,7 @@ struct RenderOptions {
 struct RenderOutput {
   Film film;         // the crop's pixels (the whole image without a crop)
   int spp_done = 0;  // samples per pixel the film holds (less than asked when stopped)
+  int passes = 0;    // passes finished in this call
   int x0 = 0, y0 = 0;  // where the film sits in the full image
   RayCounts counts;
   double seconds = 0.0;
