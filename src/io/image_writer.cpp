@@ -48,10 +48,12 @@ ImageKind image_kind_for(const std::string& path) {
 }
 
 void check_output_path(const std::string& path) {
+  std::error_code ec;
+  if (path.empty()) throw UsageError("an output path is empty");
+  if (fs::is_directory(path, ec) || path.back() == '/') throw UsageError(fmt::format("{}: is a folder, not an image file", path));
   image_kind_for(path);
   fs::path dir = fs::path(path).parent_path();
   if (dir.empty()) dir = ".";
-  std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw UsageError(fmt::format("{}: output folder \"{}\" does not exist", path, dir.string()));
   if (::access(dir.c_str(), W_OK) != 0) throw UsageError(fmt::format("{}: output folder \"{}\" is not writable", path, dir.string()));
 }
@@ -116,7 +118,8 @@ void write_image(const std::string& path, const Image& image, const ImageMetadat
   fs::rename(tmp, target, ec);
   g_temp_path[0] = 0;
   if (ec) {
-    fs::remove(tmp, ec);
+    std::error_code ignored;  // the rename's error is the one to report
+    fs::remove(tmp, ignored);
     throw std::runtime_error(fmt::format("{}: cannot move the image into place: {}", path, ec.message()));
   }
 }

@@ -1,6 +1,7 @@
 // Native JSON scenes: camera, render settings, named materials, shapes and delta lights.
 #include "lancer/io/scene_json.h"
 
+#include "io/json_overrides.h"
 #include "io/json_reader.h"
 #include "io/json_transform.h"
 #include "lancer/core/error.h"
@@ -435,7 +436,7 @@ std::string clean_parse_message(const std::string& what) {
 }  // namespace
 
 Scene parse_scene_json(const std::string& text, const std::string& file, const std::string& base_dir,
-                       const GltfOptions& gltf) {
+                       const GltfOptions& gltf, const SceneOverrides& overrides) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
@@ -444,13 +445,20 @@ Scene parse_scene_json(const std::string& text, const std::string& file, const s
   } catch (const nlohmann::json::exception& e) {
     throw SceneError(fmt::format("{}: {}", file, clean_parse_message(e.what())));  // e.g. a number out of range
   }
+  apply_json_overrides(j, overrides, file);
   Parser p{file, base_dir, gltf, {}, {}, {}};
   p.scene.source = file;
-  p.parse(j);
+  try {
+    p.parse(j);
+  } catch (const SceneError& e) {
+    const std::string o = override_named_in(e.what(), overrides);
+    if (o.empty()) throw;
+    throw SceneError(fmt::format("{} (from --set {})", e.what(), o));
+  }
   return std::move(p.scene);
 }
 
-Scene load_scene_json(const std::string& path, const GltfOptions& gltf) {
+Scene load_scene_json(const std::string& path, const GltfOptions& gltf, const SceneOverrides& overrides) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(fmt::format("{}: cannot open scene file", path));
   std::error_code ec;
@@ -462,7 +470,7 @@ Scene load_scene_json(const std::string& path, const GltfOptions& gltf) {
   std::ostringstream ss;
   ss << in.rdbuf();
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_scene_json(ss.str(), path, dir.empty() ? "." : dir, gltf);
+  return parse_scene_json(ss.str(), path, dir.empty() ? "." : dir, gltf, overrides);
 }
 
 }  // namespace lancer

@@ -143,7 +143,7 @@ TEST(GltfCameras, OrthographicAndSelectionByNameOrIndex) {
   EXPECT_EQ(load(f, "c2", by_index).camera.projection, Projection::Orthographic);
   GltfOptions missing;
   missing.camera = "nope";
-  EXPECT_THROW(load(f, "c3", missing), SceneError);
+  EXPECT_THROW(load(f, "c3", missing), UsageError);  // a bad --camera is a bad argument
 }
 
 TEST(GltfLights, PunctualLightsFollowNodesAndTheSpotFormula) {

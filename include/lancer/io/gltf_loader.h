@@ -5,6 +5,7 @@
 #include "lancer/scene/scene.h"
 
 #include <string>
+#include <vector>
 
 namespace lancer {
 
@@ -16,6 +17,30 @@ struct GltfOptions {
   double shutter_open = 0.0;          // seconds: node animations are sampled over [open, close]
   double shutter_close = 0.0;         // (equal: the scene as it is at `open`)
 };
+
+/// What a glTF file holds besides geometry, for `lancer info`.
+struct GltfInfo {
+  struct Camera {
+    int index = 0;
+    std::string name, type;  // perspective or orthographic
+    double yfov_degrees = 0.0;
+    std::vector<int> nodes;  // nodes that place it
+  };
+  struct SceneEntry {
+    int index = 0;
+    std::string name;
+    size_t root_nodes = 0;
+  };
+  std::vector<Camera> cameras;
+  std::vector<SceneEntry> scenes;
+  int default_scene = -1;  // the file's "scene", -1 when absent (lancer renders scene 0)
+  std::vector<std::string> extensions_used;      // read by lancer
+  std::vector<std::string> extensions_ignored;   // listed in extensionsUsed, not read by lancer
+  std::vector<std::string> extensions_required;
+};
+
+/// Reads a glTF file's cameras, scenes and extensions (no geometry is built).
+GltfInfo inspect_gltf(const std::string& path);
 
 /// Loads a glTF file as a whole scene (camera, lights, default light rig when needed).
 Scene load_gltf(const std::string& path, const GltfOptions& options = {});

@@ -8,6 +8,7 @@
 #include <tiny_gltf.h>
 
 #include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,14 @@ struct Context {
   std::map<int, NodeAnimation> animations;                 // by node
   std::vector<double> times;                              // sample times (one when nothing moves)
 };
+
+/// The glTF extensions lancer reads (others are ignored with a warning).
+extern const std::set<std::string> supported_extensions;
+
+/// Loads a .gltf/.glb file (or, with bytes, a document in memory) with tinygltf and checks its
+/// required extensions; throws SceneError naming the file.
+tinygltf::Model read_model(const std::string& path, const GltfOptions& options, const std::string* bytes = nullptr,
+                           const std::string& base_dir = "");
 
 /// "file: materials[2] "Glass"" style location of a glTF element.
 std::string where(const Context& c, const char* array, int index, const std::string& name);

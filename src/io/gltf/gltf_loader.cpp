@@ -22,17 +22,15 @@
 #include <set>
 
 namespace lancer {
-namespace {
-
-using gltf::Context;
+namespace gltf {
 
 const std::set<std::string> supported_extensions = {
     "KHR_lights_punctual",        "KHR_materials_transmission", "KHR_materials_ior",
     "KHR_materials_volume",       "KHR_materials_emissive_strength", "KHR_materials_specular",
 };
 
-tinygltf::Model read_model(const std::string& path, const GltfOptions& options, const std::string* bytes = nullptr,
-                           const std::string& base_dir = "") {
+tinygltf::Model read_model(const std::string& path, const GltfOptions& options, const std::string* bytes,
+                           const std::string& base_dir) {
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(gltf::keep_encoded_image, nullptr);
   tinygltf::Model model;
@@ -65,6 +63,13 @@ tinygltf::Model read_model(const std::string& path, const GltfOptions& options, 
   }
   return model;
 }
+
+}  // namespace gltf
+
+namespace {
+
+using gltf::Context;
+using gltf::read_model;
 
 DMat4 node_transform(const tinygltf::Node& n) {
   if (n.matrix.size() == 16) {
@@ -308,7 +313,11 @@ Scene build_scene(const tinygltf::Model& model, const std::string& path, const G
   read_nodes(c, DMat4(1.0));
   if (scene.shapes.empty()) throw SceneError(fmt::format("{}: the scene has no triangle meshes", path));
   if (!options.camera.empty() && !c.camera_found) {
-    throw SceneError(fmt::format("{}: --camera {}: no camera with that name or index in the scene", path, options.camera));
+    std::string list;
+    for (size_t i = 0; i < model.cameras.size(); ++i) list += fmt::format("{}{} \"{}\"", i ? ", " : "", i, model.cameras[i].name);
+    throw UsageError(fmt::format("{}: --camera {}: no camera with that name or index in the scene (cameras: {}; "
+                                 "`lancer info` lists them with the nodes that place them)",
+                                 path, options.camera, list.empty() ? "none" : list));
   }
   if (c.camera_found) {
     scene.camera = c.camera;
