@@ -49,10 +49,19 @@ target_link_libraries(lancer_core
   PUBLIC glm::glm
   PRIVATE embree TBB::tbb OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json fmt::fmt)
 
+# The commit for `lancer --version`, refreshed at every build (the file changes only with the commit).
+add_custom_target(lancer_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/commit.cpp -P ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/commit.cpp
+  COMMENT "Recording the git commit")
+
 file(GLOB_RECURSE LANCER_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
-add_executable(lancer ${LANCER_APP_SOURCES})
+add_executable(lancer ${LANCER_APP_SOURCES} ${CMAKE_BINARY_DIR}/generated/commit.cpp)
+add_dependencies(lancer lancer_commit)
 target_link_libraries(lancer PRIVATE lancer_core CLI11::CLI11 fmt::fmt TBB::tbb nlohmann_json::nlohmann_json)
 target_include_directories(lancer PRIVATE src)
+# tinygltf has no version macro: its package version, for `lancer --version`
+target_compile_definitions(lancer PRIVATE LANCER_TINYGLTF_VERSION="${TinyGLTF_VERSION}")
 
 # Procedural meshes for the sample scenes (dense OBJ files are generated, not committed).
 add_executable(lancer-mkmesh tools/mkmesh.cpp)

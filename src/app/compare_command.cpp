@@ -2,6 +2,7 @@
 #include "app/commands.h"
 #include "app/compare_options.h"
 #include "lancer/io/image_reader.h"
+#include "lancer/io/image_writer.h"
 
 #include <memory>
 
@@ -18,6 +19,7 @@ Command add_compare_command(CLI::App& app) {
   cmd->add_option("reference", args->reference, "Reference image")->required();
   add_compare_options(cmd, args->compare);
   return [args] {
+    if (!args->compare.diff.empty()) check_output_path(args->compare.diff);  // before the work, like every output
     const Image test = read_image(args->test);
     const Image reference = read_image(args->reference);
     return run_comparison(test, args->test, reference, args->reference, args->compare);

@@ -1,6 +1,7 @@
 // Comparison options and the printed report.
 #include "app/compare_options.h"
 
+#include "app/cli_checks.h"
 #include "lancer/compare/diff_image.h"
 #include "lancer/compare/image_metrics.h"
 
@@ -34,6 +35,23 @@ std::string figures_row(const ErrorFigures& f) {
                      f.nonfinite_reference);
 }
 
+/// Whether an image holds display-encoded values (sRGB PNG/JPEG) rather than linear radiance:
+/// OpenImageIO's oiio:ColorSpace when the file states it, else the file's extension.
+bool display_encoded(const Image& img, const std::string& name) {
+  const auto it = img.metadata.find("oiio:ColorSpace");
+  std::string v = it != img.metadata.end() ? it->second : "";
+  for (char& c : v) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (!v.empty()) return v.find("srgb") != std::string::npos || v.find("rec709") != std::string::npos || v.find("gamma") != std::string::npos;
+  std::string ext = name.substr(std::min(name.size(), name.rfind('.') == std::string::npos ? name.size() : name.rfind('.')));
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
+}
+
+bool any_limit(const CompareArgs& a) {
+  const CompareThresholds& t = a.thresholds;
+  return t.max_mae || t.max_rmse || t.max_relmse || t.max_error || t.fail_percent || a.noise_aware;
+}
+
 }  // namespace
 
 void add_compare_options(CLI::App* cmd, CompareArgs& a) {
@@ -43,8 +61,9 @@ void add_compare_options(CLI::App* cmd, CompareArgs& a) {
   cmd->add_option("--max-relmse", t.max_relmse, "Fail when the relative MSE, mean (a-b)^2/(b^2+0.01), exceeds this");
   cmd->add_option("--max-error", t.max_error, "Fail when any |a-b| exceeds this");
   cmd->add_option("--fail-threshold", t.fail_threshold, "Per-value |a-b| that counts a pixel as over (default 0.05)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--fail-percent", t.fail_percent, "Fail when more than this percentage of pixels is over the threshold");
+      ->check(non_negative);
+  cmd->add_option("--fail-percent", t.fail_percent,
+                  "Fail when more than this percentage of pixels is over the threshold (default 0 when no limit is given)");
   cmd->add_option("--max-nonfinite", t.max_nonfinite, "NaN/Inf values allowed in the test image (default 0)");
   cmd->add_option("--channels", a.channels, "Channels to compare (default: the primary layer, e.g. R,G,B)")->delimiter(',');
   cmd->add_option("--diff", a.diff, "Write a false-colour error image here (and the raw differences as EXR beside it)");
@@ -59,7 +78,21 @@ int run_comparison(const Image& test, const std::string& test_name, const Image&
                    const std::string& reference_name, const CompareArgs& a) {
   const std::vector<std::string> channels = channels_to_compare(test, reference, a.channels);
   const CompareReport report = compare_images(test, reference, channels, a.thresholds.fail_threshold);
-  std::vector<std::string> violations = threshold_violations(report, a.thresholds);
+  // no limit given: idiff's rule, any pixel over the fail threshold fails
+  CompareThresholds limits = a.thresholds;
+  const bool strict_default = !any_limit(a);
+  if (strict_default) limits.fail_percent = 0.0;
+  std::vector<std::string> warnings;
+  const bool test_display = display_encoded(test, test_name), reference_display = display_encoded(reference, reference_name);
+  if (test_display != reference_display) {
+    const std::string& display = test_display ? test_name : reference_name;
+    const std::string& linear = test_display ? reference_name : test_name;
+    warnings.push_back(fmt::format("{} is display-encoded (sRGB) and {} is linear: the figures compare different "
+                                   "encodings (compare two EXR renders, or convert one: oiiotool {} --colorconvert sRGB linear -o OUT.exr)",
+                                   display, linear, display));
+  }
+  for (const auto& w : warnings) fmt::print(stderr, "warning: {}\n", w);
+  std::vector<std::string> violations = threshold_violations(report, limits);
   NoiseAwareResult noise;
   if (a.noise_aware) {
     noise = noise_aware_compare(test, reference, channels, a.noise);
@@ -83,6 +116,8 @@ int run_comparison(const Image& test, const std::string& test_name, const Image&
                         {"fail_threshold", report.fail_threshold},
                         {"overall", figures_json(report.overall)},
                         {"violations", violations},
+                        {"warnings", warnings},
+                        {"default_limits", strict_default},
                         {"passed", passed},
                         {"diff_images", written}};
     for (const ErrorFigures& f : report.channels) j["channels"].push_back(figures_json(f));
@@ -102,6 +137,10 @@ int run_comparison(const Image& test, const std::string& test_name, const Image&
     if (a.noise_aware) {
       fmt::print("noise-aware: {} of {} block tests rejected at alpha {} ({:.2f}%), fails at {}\n", noise.rejected,
                  noise.tests, a.noise.alpha, 100.0 * noise.rejected_fraction, noise.critical);
+    }
+    if (strict_default) {
+      fmt::print("no limits given: any pixel over the fail threshold {} fails (--fail-percent P allows P %)\n",
+                 report.fail_threshold);
     }
     for (const auto& w : written) fmt::print("wrote {}\n", w);
     if (passed) fmt::print("PASS\n");

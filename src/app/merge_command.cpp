@@ -13,7 +13,7 @@ namespace lancer::app {
 namespace {
 
 // metadata that must agree between pieces (render time, crop and version may differ)
-const char* const same_keys[] = {"lancer:scene", "lancer:scene_hash", "lancer:spp", "lancer:seed", "lancer:max_depth",
+const char* const same_keys[] = {"lancer:scene_path", "lancer:scene_hash", "lancer:spp", "lancer:seed", "lancer:max_depth",
                                  "lancer:sampler", "lancer:filter", "lancer:filter_radius", "lancer:light_samples",
                                  "lancer:light_sampling", "lancer:ray_epsilon", "lancer:width", "lancer:height",
                                  "lancer:shutter"};
@@ -78,6 +78,7 @@ int run_merge(const std::vector<std::string>& pieces, const std::string& out) {
   for (const auto& [k, v] : first.metadata) {
     if (k.rfind("lancer:", 0) == 0 && k != "lancer:crop" && k != "lancer:render_time") metadata.push_back({k, v});
   }
+  metadata.push_back({"lancer:crop", fmt::format("0,{},0,{}", w, h)});  // the whole frame: --resume can take it further
   metadata.push_back({"lancer:merged_pieces", int(images.size())});
   write_image(out, full, metadata, 0.0f);
   fmt::print("merged {} pieces into {} ({}x{})\n", images.size(), out, w, h);

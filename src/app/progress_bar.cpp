@@ -24,7 +24,7 @@ void ProgressBar::update(double fraction) {
     // at most every half second, and the end
     if (fraction < 1.0 && now - m_last_json < std::chrono::milliseconds(500)) return;
     m_last_json = now;
-    std::fprintf(stderr, "{\"progress\": %.4f, \"elapsed_s\": %.3f}\n", fraction, elapsed);
+    std::fprintf(stderr, "{\"progress\": %.6f, \"elapsed_s\": %.3f}\n", fraction, elapsed);
     std::fflush(stderr);
     return;
   }

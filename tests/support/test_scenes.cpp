@@ -33,9 +33,13 @@ Scene plane_with_point_light(float albedo, float intensity, const DVec3& light, 
   return s;
 }
 
-RunResult run_lancer(const std::string& args) {
+RunResult run_lancer(const std::string& args) { return run_shell("LANCER " + args); }
+
+RunResult run_shell(const std::string& command) {
   RunResult r;
-  const std::string cmd = std::string(LANCER_BINARY) + " " + args + " 2>&1";
+  std::string cmd = command;
+  for (size_t at = cmd.find("LANCER"); at != std::string::npos; at = cmd.find("LANCER", at + 1)) cmd.replace(at, 6, LANCER_BINARY);
+  cmd = "{ " + cmd + "; } 2>&1";
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return r;
   std::array<char, 4096> buf;

@@ -20,6 +20,9 @@ struct RunResult {
 /// Runs `lancer <args>` (args already shell-quoted where needed).
 RunResult run_lancer(const std::string& args);
 
+/// Runs a shell command line (stdout and stderr together); LANCER in it is replaced by the binary.
+RunResult run_shell(const std::string& command);
+
 /// A fresh empty folder under the system temp dir.
 std::string temp_dir(const std::string& name);
 
