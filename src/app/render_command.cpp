@@ -123,7 +123,7 @@ void add_run_options(CLI::App* cmd, RenderArgs& a) {
       ->check(non_negative);
   cmd->add_option("--progress", a.progress, "Progress report: bar (on a terminal), json (lines on stderr) or none")
       ->check(CLI::IsMember({"bar", "json", "none"}));
-  cmd->add_flag_callback("-q,--quiet", [&a] { a.verbosity = Verbosity::Quiet; }, "Print errors only");
+  cmd->add_flag_callback("-q,--quiet", [&a] { a.verbosity = Verbosity::Quiet; }, "Print errors only (the exit code tells a stop)");
   cmd->add_flag_callback("-v,--verbose", [&a] { a.verbosity = Verbosity::Verbose; },
                          "Also print the scene, camera, resume decisions and passes");
 }

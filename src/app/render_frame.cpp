@@ -9,6 +9,7 @@
 #include "app/resume.h"
 #include "lancer/core/error.h"
 #include "lancer/core/hash.h"
+#include "lancer/core/log.h"
 #include "lancer/core/version.h"
 #include "lancer/io/image_reader.h"
 #include "lancer/io/image_writer.h"
@@ -72,6 +73,7 @@ void set_region(const RenderArgs& a, const RenderSettings& rs, RenderOptions& op
 
 int render_frame(const RenderArgs& a, std::optional<double> frame_time, const std::vector<std::string>& outputs) {
   const bool quiet = a.verbosity == Verbosity::Quiet, verbose = a.verbosity == Verbosity::Verbose;
+  if (quiet) set_warnings_enabled(false);  // the loaders' warnings too
   // every output is checked before anything is loaded or rendered
   for (const auto& out : outputs) check_output_path(out);
   if (!a.compare.diff.empty()) check_output_path(a.compare.diff);
@@ -125,8 +127,10 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
   const int crop_x1 = options.crop_x1 > options.crop_x0 ? options.crop_x1 : rs.width;
   const int crop_y0 = options.crop_y1 > options.crop_y0 ? options.crop_y0 : 0;
   const int crop_y1 = options.crop_y1 > options.crop_y0 ? options.crop_y1 : rs.height;
+  // the --set overrides that change the scene (render.spp is checked as lancer:spp, and may grow)
   std::string overrides;
-  for (const auto& s : a.sets) overrides += (overrides.empty() ? "" : "; ") + s;
+  for (const auto& s : a.sets)
+    if (s.rfind("render.spp=", 0) != 0) overrides += (overrides.empty() ? "" : "; ") + s;
   ImageMetadata metadata = {
       {"lancer:version", std::string(version_string())},
       {"lancer:scene", scene.source},
@@ -167,7 +171,7 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
   if (a.resume) {
     const bool prefix_stable = options.sampler == SamplerKind::Sobol || options.sampler == SamplerKind::Independent;
     plan = plan_resume(exr_output, metadata, rs.spp, prefix_stable);
-    if (!plan.message.empty() && (!quiet || plan.action == ResumePlan::Action::Done)) fmt::print(stderr, "{}\n", plan.message);
+    if (!plan.message.empty() && !quiet) fmt::print(stderr, "{}\n", plan.message);
     if (plan.action == ResumePlan::Action::Done) return 0;
     if (plan.action == ResumePlan::Action::Continue) {
       options.resume_film = &plan.film;
@@ -224,8 +228,10 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
       fmt::print(stderr, "{{\"progress\": {:.6f}, \"interrupted\": true, \"spp_done\": {}, \"spp\": {}, \"elapsed_s\": {:.3f}}}\n",
                  double(result.spp_done) / rs.spp, result.spp_done, rs.spp, result.seconds);
     }
-    fmt::print(stderr, "interrupted: {} of {} spp rendered{}\n", result.spp_done, rs.spp,
-               result.spp_done > 0 ? "; the partial image was written (lancer:partial = 1, --resume goes on)" : "");
+    if (!quiet) {
+      fmt::print(stderr, "interrupted: {} of {} spp rendered{}\n", result.spp_done, rs.spp,
+                 result.spp_done > 0 ? "; the partial image was written (lancer:partial = 1, --resume goes on)" : "");
+    }
     return 128 + (sig ? sig : 2);
   }
   auto [image, final_metadata] = state_image(result.film, rs.spp, false);

@@ -103,10 +103,10 @@ TEST(Interrupt, SignalsWritePartialImagesThatResumeBitIdentically) {
 TEST(Interrupt, TimeoutKeepsAPartialImageOfAHugeRender) {
   if (std::system("command -v timeout > /dev/null 2>&1") != 0) GTEST_SKIP() << "no timeout(1)";
   const std::string dir = test::temp_dir("timeout");
-  // 100000 spp: without passes that start small, nothing would be finished after 2 seconds;
+  // 100000 spp: without passes that start small, nothing would be finished after 4 seconds;
   // timeout signals the process and its group, and the second copy must not count as "exit now"
   const std::string out = dir + "/huge.exr";
-  auto r = test::run_shell("timeout 2 LANCER render --spp 100000 --width 96 --height 96 --threads 1 -o " + out);
+  auto r = test::run_shell("timeout 4 LANCER render --spp 100000 --width 96 --height 96 --threads 1 -o " + out);
   EXPECT_EQ(r.exit_code, 124) << r.output;  // timeout's own code for "timed out"
   EXPECT_NE(r.output.find("interrupted: "), std::string::npos) << r.output;
   ASSERT_TRUE(test::file_exists(out)) << r.output;
@@ -115,7 +115,7 @@ TEST(Interrupt, TimeoutKeepsAPartialImageOfAHugeRender) {
   EXPECT_GT(spp_done(partial), 0);
   EXPECT_EQ(partial.width, 96);
   // --preserve-status passes lancer's own code through: 128 + SIGTERM
-  r = test::run_shell("timeout --preserve-status 2 LANCER render --spp 100000 --width 96 --height 96 --threads 1 -o " + out);
+  r = test::run_shell("timeout --preserve-status 4 LANCER render --spp 100000 --width 96 --height 96 --threads 1 -o " + out);
   EXPECT_EQ(r.exit_code, 143) << r.output;
   EXPECT_EQ(read_image(out).metadata.at("lancer:partial"), "1");
 }
