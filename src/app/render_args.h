@@ -31,6 +31,8 @@ struct RenderArgs {
   bool no_packets = false;
   std::optional<float> aperture, focus_distance;
   std::vector<double> shutter;
+  std::string env;             // environment: an image path or R,G,B
+  std::optional<float> env_scale, env_rotate;
   // camera overrides (world space)
   std::vector<double> look_from, look_at, up;
   std::optional<double> fov;

@@ -71,6 +71,10 @@ void add_camera_options(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--aperture", a.aperture, "Thin-lens aperture radius in scene units (0 = pinhole)")
       ->check(non_negative);
   cmd->add_option("--focus-distance", a.focus_distance, "Focus distance along the view axis")->check(CLI::PositiveNumber);
+  cmd->add_option("--env", a.env,
+                  "Environment light: an equirectangular image (EXR, HDR, any format OpenImageIO reads) or a radiance R,G,B");
+  cmd->add_option("--env-scale", a.env_scale, "Multiplies the environment's radiance")->check(non_negative);
+  cmd->add_option("--env-rotate", a.env_rotate, "Rotates the environment about +y, in degrees");
   cmd->add_option("--shutter", a.shutter, "Shutter interval OPEN,CLOSE in seconds (motion blur)")->delimiter(',');
   cmd->add_option("--camera", a.camera, "glTF: camera name or index (default: the first camera in the scene)");
   cmd->add_option("--scene", a.gltf_scene, "glTF: the scene index to render (default: the file's default scene)")
@@ -103,7 +107,7 @@ void add_integrator_options(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--set", a.sets, "Override a native scene value before it is read, KEY.PATH=VALUE "
                   "(render.max_depth=4, materials.glass.ior=1.33, shapes[0].radius=2); repeatable");
   cmd->add_flag("--no-default-lights", a.no_default_lights,
-                "glTF: do not add the default light rig to files without lights or emissive surfaces");
+                "glTF: do not light files without KHR_lights_punctual lights by the built-in studio environment");
   cmd->add_flag("--ignore-required-extensions", a.gltf.ignore_required_extensions,
                 "glTF: render files whose extensionsRequired lists unsupported extensions (with a warning each)");
 }

@@ -105,10 +105,10 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
   options.integrator.terminator_fix = !a.no_terminator_fix;
 
   const SceneSummary summary = scene.summary();
-  if (!quiet && scene.lights.empty() && summary.emitters == 0) {
+  if (!quiet && scene.lights.empty() && summary.emitters == 0 && !scene.environment.enabled) {
     fmt::print(stderr, "warning: {} has no lights and no emissive surfaces: only the background will show{}\n",
                a.scene.empty() ? "the scene" : a.scene,
-               native ? "" : " (--no-default-lights turned off the default light rig)");
+               native ? "" : " (--no-default-lights turned off the default studio environment)");
   }
   check_render_limits(scene, a.variance || a.compare.noise_aware);
   AccelOptions accel;
@@ -141,6 +141,7 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
                                                     gltf.camera, int(gltf.default_lights), int(gltf.ignore_required_extensions))},
       {"lancer:overrides", overrides.empty() ? std::string("none") : overrides},
       {"lancer:camera", camera_text(scene.camera)},
+      {"lancer:environment", environment_text(scene.environment)},
       {"lancer:spp", rs.spp},
       {"lancer:seed", int(rs.seed)},
       {"lancer:max_depth", rs.max_depth},

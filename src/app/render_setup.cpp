@@ -4,10 +4,13 @@
 #include "app/cli_checks.h"
 #include "lancer/core/error.h"
 #include "lancer/core/hash.h"
+#include "lancer/io/environment_loader.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 
 namespace lancer::app {
 namespace {
@@ -103,6 +106,7 @@ void apply_render_overrides(Scene& scene, const RenderArgs& a, const std::vector
     rs.shutter_open = *frame_time - 0.5 * length;
     rs.shutter_close = *frame_time + 0.5 * length;
   }
+  apply_environment(a, scene);
   apply_camera(scene.camera, a);
   if (a.sampler) rs.sampler = *a.sampler;
   if (a.filter) rs.filter = *a.filter;
@@ -112,6 +116,40 @@ void apply_render_overrides(Scene& scene, const RenderArgs& a, const std::vector
   if (a.light_sampling && !parse_light_sampling(*a.light_sampling, rs.light_sampling)) {
     throw UsageError(fmt::format("--light-sampling: unknown strategy \"{}\" (expected area or solid-angle)", *a.light_sampling));
   }
+}
+
+void apply_environment(const RenderArgs& a, Scene& scene) {
+  if (!a.env.empty()) {
+    float r = 0, g = 0, b = 0;
+    char tail = 0;
+    const int n = std::sscanf(a.env.c_str(), "%f,%f,%f%c", &r, &g, &b, &tail);
+    const std::filesystem::path path(a.env);
+    if ((n == 3 || n == 1) && !std::filesystem::exists(path)) {
+      if (n == 1) g = b = r;
+      if (!(r >= 0 && g >= 0 && b >= 0) || !std::isfinite(r + g + b)) {
+        throw UsageError(fmt::format("--env {}: radiance must be finite and >= 0", a.env));
+      }
+      scene.environment = constant_environment(Rgb(r, g, b));
+    } else {
+      scene.environment = load_environment_image(a.env);
+    }
+  }
+  if (a.env_scale || a.env_rotate) {
+    if (!scene.environment.enabled) throw UsageError("--env-scale and --env-rotate need an environment (--env, or the scene's own)");
+    if (a.env_scale) scene.environment.scale = *a.env_scale;
+    if (a.env_rotate) scene.environment.rotate_y_degrees = *a.env_rotate;
+  }
+}
+
+std::string environment_text(const Environment& e) {
+  if (!e.enabled) return "none";
+  std::string s = fmt::format("radiance {},{},{} scale {} rotate {}", e.radiance.r, e.radiance.g, e.radiance.b, e.scale,
+                              e.rotate_y_degrees);
+  if (!e.texels.empty()) {
+    s += fmt::format(" image {} {}x{} texels {:016x}", e.source, e.width, e.height,
+                     fnv1a_64(std::string_view(reinterpret_cast<const char*>(e.texels.data()), e.texels.size() * sizeof(Rgb))));
+  }
+  return s;
 }
 
 std::string camera_text(const Camera& c) {

@@ -22,6 +22,13 @@ void check_native_scene_choices(const RenderArgs& a, const std::string& scene_fi
 void apply_render_overrides(Scene& scene, const RenderArgs& a, const std::vector<double>& shutter,
                             std::optional<double> frame_time);
 
+/// --env PATH or --env R,G,B (or one grey number), with --env-scale and --env-rotate, over the
+/// scene's own environment. Throws UsageError (or SceneError for an unreadable image).
+void apply_environment(const RenderArgs& a, Scene& scene);
+
+/// The environment as text (render metadata: a resumed render must be lit the same).
+std::string environment_text(const Environment& e);
+
 /// The camera's pose and lens as text (render metadata: a resumed render must use the same).
 std::string camera_text(const Camera& c);
 

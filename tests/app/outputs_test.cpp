@@ -58,13 +58,16 @@ TEST(Outputs, NonFiniteNumbersAreBadArguments) {
   for (const std::string opt : {"--exposure nan", "--exposure inf", "--ray-epsilon inf", "--fov nan", "--scale nan",
                                 "--filter-radius nan", "--aperture inf", "--focus-distance nan", "--shutter 0,nan",
                                 "--look-from 0,nan,1", "--time inf", "--fps nan", "--grace nan", "--max-rmse nan",
-                                "--fail-threshold inf"}) {
+                                "--fail-threshold inf", "--env-scale nan", "--env-rotate inf"}) {
     const auto r = run_lancer("render --width 8 --height 8 " + opt + " -o " + dir + "/x.png");
     EXPECT_EQ(r.exit_code, 2) << opt << ": " << r.output;
     EXPECT_TRUE(has(r, "not a finite number")) << opt << ": " << r.output;
     EXPECT_FALSE(test::file_exists(dir + "/x.png")) << opt;
   }
   EXPECT_EQ(run_lancer("compare a.exr b.exr --max-error nan").exit_code, 2);
+  const auto r = run_lancer("render --width 8 --height 8 --env 1,nan,1 -o " + dir + "/x.png");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(has(r, "radiance must be finite")) << r.output;
 }
 
 TEST(Outputs, CompareWithoutLimitsIsStrictLikeIdiff) {
@@ -107,6 +110,9 @@ TEST(Outputs, ASceneWithoutLightsRendersWithAWarning) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(has(r, "warning: " + dir + "/dark.json has no lights and no emissive surfaces")) << r.output;
   EXPECT_TRUE(test::file_exists(dir + "/dark.exr"));
+  const auto env = run_lancer("render " + dir + "/dark.json --env 0.5 -o " + dir + "/sky.exr");
+  EXPECT_EQ(env.exit_code, 0) << env.output;
+  EXPECT_FALSE(has(env, "no lights")) << "an environment lights the scene: " << env.output;
   EXPECT_FALSE(has(run_lancer("render --width 8 --height 8 -o " + dir + "/lit.exr"), "no lights")) << "the Cornell box has a light";
 }
 

@@ -80,6 +80,9 @@ TEST(Resume, TheSceneIsMatchedByCanonicalPathAndContent) {
   r = run_lancer("render " + dir + "/w.json" + small + " --spp 12 --sampler sobol --seed 5 --resume -o " + dir + "/out.exr");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("lancer:seed"), std::string::npos) << r.output;
+  r = run_lancer("render " + dir + "/w.json" + small + " --spp 12 --sampler sobol --env 0.2 --resume -o " + dir + "/out.exr");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("lancer:environment"), std::string::npos) << r.output;
   // the same path with other content is another scene
   test::write_file(dir + "/w.json", test::run_shell("cat " + dir + "/w.json").output + "\n");
   r = run_lancer("render " + dir + "/w.json" + small + " --spp 12 --sampler sobol --resume -o " + dir + "/out.exr");
