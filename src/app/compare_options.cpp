@@ -54,7 +54,7 @@ bool any_limit(const CompareArgs& a) {
 
 }  // namespace
 
-void add_compare_options(CLI::App* cmd, CompareArgs& a) {
+void add_compare_options(CLI::App* cmd, CompareArgs& a, bool for_render) {
   CompareThresholds& t = a.thresholds;
   cmd->add_option("--max-mae", t.max_mae, "Fail when the mean absolute error exceeds this");
   cmd->add_option("--max-rmse", t.max_rmse, "Fail when the RMSE exceeds this");
@@ -71,7 +71,7 @@ void add_compare_options(CLI::App* cmd, CompareArgs& a) {
   cmd->add_flag("--noise-aware", a.noise_aware,
                 "Welch's t-test per pixel block on images rendered with --variance: fail on bias, not on noise");
   cmd->add_option("--block", a.noise.block_size, "Noise-aware block size in pixels (default 8)")->check(CLI::Range(1, 4096));
-  cmd->add_option("--alpha", a.noise.alpha, "Noise-aware per-block significance (default 0.01)")->check(CLI::Range(1e-9, 0.5));
+  cmd->add_option(for_render ? "--noise-alpha" : "--alpha,--noise-alpha", a.noise.alpha, "Noise-aware per-block significance (default 0.01)")->check(CLI::Range(1e-9, 0.5));
 }
 
 int run_comparison(const Image& test, const std::string& test_name, const Image& reference,

@@ -23,7 +23,9 @@ struct CompareArgs {
 };
 
 /// Adds the threshold and output options to cmd.
-void add_compare_options(CLI::App* cmd, CompareArgs& args);
+/// for_render: on `lancer render`, where --alpha asks for an alpha channel, the noise-aware
+/// significance is --noise-alpha only (`lancer compare` takes both names).
+void add_compare_options(CLI::App* cmd, CompareArgs& args, bool for_render = false);
 
 /// Compares, prints the report (text or JSON) to stdout, writes diff images; returns 0 when
 /// within the thresholds (and, with --noise-aware, when no bias is detected), 1 otherwise.

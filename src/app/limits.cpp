@@ -2,6 +2,7 @@
 #include "app/limits.h"
 
 #include "lancer/core/error.h"
+#include "lancer/render/aov.h"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -15,7 +16,7 @@ uint64_t physical_memory() {
   return pages > 0 && page > 0 ? uint64_t(pages) * uint64_t(page) : (uint64_t(16) << 30);
 }
 
-void check_render_limits(const Scene& scene, bool track_variance) {
+void check_render_limits(const Scene& scene, bool track_variance, uint8_t aovs) {
   const RenderSettings& rs = scene.render;
   const uint64_t pixels = uint64_t(rs.width) * uint64_t(rs.height);
   // the sampler indexes sample x sub-sample in 32 bits
@@ -29,7 +30,12 @@ void check_render_limits(const Scene& scene, bool track_variance) {
                                  rs.spp, double(pixels) * rs.spp));
   }
   // film: weighted RGB sums and weights (x2: the copy that undoes an abandoned pass), plus the variance sums
-  const uint64_t film = pixels * (16 + 16 + (track_variance ? 52 : 0));
+  // and the AOV sums (doubles: the weight, 3 per colour or vector, 1 for coverage and depth; x2 too)
+  const int aov_doubles = aovs == 0 ? 0
+                                    : 1 + ((aovs & aov::albedo) ? 3 : 0) + ((aovs & aov::normal) ? 3 : 0) +
+                                          ((aovs & (aov::depth | aov::position | aov::alpha)) ? 1 : 0) +
+                                          ((aovs & aov::depth) ? 1 : 0) + ((aovs & aov::position) ? 3 : 0);
+  const uint64_t film = pixels * (16 + 16 + (track_variance ? 52 : 0) + 16 * uint64_t(aov_doubles));
   // geometry: vertices, indices and Embree's BVH, about 200 bytes per triangle
   const SceneSummary s = scene.summary();
   const uint64_t geometry = uint64_t(s.unique_triangles) * 200;

@@ -13,6 +13,7 @@ uint64_t physical_memory();
 
 /// Throws UsageError when the image, sample counts or geometry exceed what this machine can
 /// hold or what the sampler can index.
-void check_render_limits(const Scene& scene, bool track_variance);
+/// aovs: the aov:: bits the film keeps (double sums per pixel).
+void check_render_limits(const Scene& scene, bool track_variance, uint8_t aovs = 0);
 
 }  // namespace lancer::app

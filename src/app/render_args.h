@@ -43,6 +43,8 @@ struct RenderArgs {
   std::optional<std::string> camera;  // --camera NAME|INDEX
   std::optional<int> gltf_scene;      // --scene N
   bool variance = false;
+  std::string aov;             // --aov albedo,normal,depth,...
+  bool alpha = false;          // --alpha
   std::string compare_reference;
   CompareArgs compare;
   // splitting and animation

@@ -61,6 +61,10 @@ void add_image_options(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--tile", a.tile, "Render only the I-th of N horizontal bands, I/N (0-based: a job-array index)");
   cmd->add_flag("--variance", a.variance,
                 "Also write variance.R/G/B channels (variance of each pixel's mean) into EXR outputs");
+  cmd->add_option("--aov", a.aov, "Also write these EXR channels, filtered like the colour: albedo (albedo.R/G/B), normal "
+                  "(normal.X/Y/Z, world space), depth (Z, along the view axis), position (position.X/Y/Z), alpha (A); "
+                  "comma-separated (docs/aov.md)");
+  cmd->add_flag("--alpha", a.alpha, "Also write an alpha channel A: the share of the pixel's samples that hit a surface");
 }
 
 void add_camera_options(CLI::App* cmd, RenderArgs& a) {
@@ -144,7 +148,7 @@ Command add_render_command(CLI::App& app) {
   add_run_options(cmd, *args);
   cmd->add_option("--compare", args->compare_reference,
                   "Compare the render against this reference image and exit 0/1 by the thresholds below");
-  add_compare_options(cmd, args->compare);
+  add_compare_options(cmd, args->compare, true);
   return [args] {
     if (args->outputs.empty() && args->compare_reference.empty()) args->outputs.push_back("render.png");
     return run_render(*args);

@@ -81,6 +81,8 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
   for (const auto& out : outputs)
     if (exr_output.empty() && image_kind_for(out) == ImageKind::Exr) exr_output = out;
   if ((a.checkpoint > 0.0 || a.resume) && exr_output.empty()) throw UsageError("--checkpoint and --resume need an .exr output");
+  const uint8_t aovs = uint8_t((a.aov.empty() ? 0 : parse_aov_list(a.aov)) | (a.alpha ? aov::alpha : 0));
+  if ((aovs & ~aov::alpha) && exr_output.empty()) throw UsageError("--aov needs an .exr output (the AOVs are EXR channels)");
   std::optional<Image> reference;
   if (!a.compare_reference.empty()) reference = read_image(a.compare_reference);
 
@@ -110,7 +112,7 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
                a.scene.empty() ? "the scene" : a.scene,
                native ? "" : " (--no-default-lights turned off the default studio environment)");
   }
-  check_render_limits(scene, a.variance || a.compare.noise_aware);
+  check_render_limits(scene, a.variance || a.compare.noise_aware, aovs);
   AccelOptions accel;
   accel.threads = a.threads;
   accel.robust = a.robust;
@@ -121,6 +123,7 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
   options.tile_size = a.tile_size;
   options.camera_packets = !a.no_packets;
   options.track_variance = a.variance || (a.compare.noise_aware && reference);
+  options.aovs = aovs;
   options.integrator.offset.fixed_epsilon = a.ray_epsilon;
   set_region(a, rs, options);
   const int crop_x0 = options.crop_x1 > options.crop_x0 ? options.crop_x0 : 0;
@@ -159,6 +162,7 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
       {"lancer:shutter", fmt::format("{},{}", rs.shutter_open, rs.shutter_close)},
       {"lancer:crop", fmt::format("{},{},{},{}", crop_x0, crop_x1, crop_y0, crop_y1)},
       {"lancer:variance", int(options.track_variance)},
+      {"lancer:aov", aov_list_text(aovs)},
   };
   if (verbose) {
     fmt::print(stderr, "scene {}: {} shapes, {} triangles, {} lights, {} emitters; {}x{}, {} spp, sampler {}, max depth {}\n",

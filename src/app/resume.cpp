@@ -41,7 +41,7 @@ const char* const render_identity_keys[] = {
     "lancer:environment",
     "lancer:seed", "lancer:max_depth", "lancer:sampler", "lancer:filter", "lancer:filter_radius",
     "lancer:light_samples", "lancer:light_sampling", "lancer:glossy_samples", "lancer:integrator",
-    "lancer:ray_epsilon", "lancer:width", "lancer:height", "lancer:shutter", "lancer:crop", "lancer:variance",
+    "lancer:ray_epsilon", "lancer:width", "lancer:height", "lancer:shutter", "lancer:crop", "lancer:variance", "lancer:aov",
     nullptr};
 
 ResumePlan plan_resume(const std::string& path, const ImageMetadata& metadata, int spp, bool prefix_stable) {

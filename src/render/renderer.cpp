@@ -48,7 +48,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   const int cy0 = cropped ? std::clamp(options.crop_y0, 0, rs.height) : 0, cy1 = cropped ? std::clamp(options.crop_y1, 0, rs.height) : rs.height;
   out.x0 = cx0;
   out.y0 = cy0;
-  out.film = Film(cx1 - cx0, cy1 - cy0, options.track_variance);
+  out.film = Film(cx1 - cx0, cy1 - cy0, options.track_variance, options.aovs);
   const int tile = std::max(1, options.tile_size);
   // tiles are laid on the full image's grid, so a crop renders each pixel as the full frame does
   const int tx_first = cx0 / tile, ty_first = cy0 / tile;
@@ -66,6 +66,8 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   const PixelFilter& filter = options.filter;
   const bool moving = scene.has_motion();
   const bool packets = options.camera_packets;
+  const bool aovs = options.aovs != 0;
+  const DVec3 world_origin = scene.render_origin();
   const bool own_pixel_only = filter.kind == FilterKind::Box && filter.radius <= 0.5f;
   // samples of pixels this far outside a tile still reach its pixels through the filter
   const int margin = own_pixel_only ? 0 : int(std::ceil(filter.radius - 0.5f));
@@ -83,13 +85,28 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
     // the per-sample lambdas are forced inline: out of line they cost 15 to 30 instructions per
     // sample (callgrind), about 10 % of this loop's own work
     // the film's share of one sample: its own pixel, or every pixel of the tile its filter reaches
-    auto accumulate = [&](int sx, int sy, float px, float py, bool inside, Rgb l) __attribute__((always_inline)) {
+    // the AOVs of a sample, from its camera ray's first visible hit
+    auto aov_sample = [&](const PrimaryHit& h, float time) {
+      AovSample a;
+      if (!h.hit) return a;
+      a.hit = true;
+      a.albedo = h.albedo;
+      a.normal = h.normal;
+      a.depth = float(camera.view_depth(h.p, time));
+      a.position = Vec3(DVec3(h.p) + world_origin);
+      return a;
+    };
+    auto accumulate = [&](int sx, int sy, float px, float py, bool inside, Rgb l, const PrimaryHit& h, float time)
+                          __attribute__((always_inline)) {
       if (!is_finite(l)) {
         if (inside) ++state.counts.nonfinite_samples;
         l = Rgb(0.0f);
       }
+      AovSample a;
+      if (aovs) a = aov_sample(h, time);
       if (own_pixel_only) {
         film.add(sx - cx0, sy - cy0, l);
+        if (aovs) film.add_aov(sx - cx0, sy - cy0, a, 1.0f);
         return;
       }
       if (inside) film.add_to_variance(sx - cx0, sy - cy0, l);
@@ -100,7 +117,10 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
       for (int ty = ty0; ty <= ty1; ++ty) {
         for (int tx = tx0; tx <= tx1; ++tx) {
           const float w = filter.eval(float(tx) + 0.5f - px, float(ty) + 0.5f - py);
-          if (w != 0.0f) film.add_weighted(tx - cx0, ty - cy0, l, w);
+          if (w != 0.0f) {
+            film.add_weighted(tx - cx0, ty - cy0, l, w);
+            if (aovs) film.add_aov(tx - cx0, ty - cy0, a, w);
+          }
         }
       }
     };
@@ -121,8 +141,10 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
       for (int i = 0; i < queued; ++i) {
         const CameraSample& c = batch[i];
         sampler.start(c.sx, c.sy, c.s);
-        accumulate(c.sx, c.sy, c.px, c.py, c.inside,
-                   state.integrator.li_from_hit(rays[i], hit[i] ? &hits[i] : nullptr, sampler, state.counts, state.stack));
+        PrimaryHit h;
+        const Rgb l = state.integrator.li_from_hit(rays[i], hit[i] ? &hits[i] : nullptr, sampler, state.counts, state.stack,
+                                                   aovs ? &h : nullptr);
+        accumulate(c.sx, c.sy, c.px, c.py, c.inside, l, h, rays[i].time);
       }
       queued = 0;
     };
@@ -140,7 +162,9 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
         if (++queued == 16) flush();
         return;
       }
-      accumulate(sx, sy, px, py, inside, state.integrator.li(ray, sampler, state.counts, state.stack));
+      PrimaryHit h;
+      const Rgb l = state.integrator.li(ray, sampler, state.counts, state.stack, aovs ? &h : nullptr);
+      accumulate(sx, sy, px, py, inside, l, h, ray.time);
     };
     // each target pixel receives its contributions in one order whatever the tile size and the
     // passes: by sample index, and for one sample index by source pixel in raster order
@@ -192,7 +216,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
     arena.execute([&] { tbb::parallel_for(0, tile_count, render_tile); });
     if (stopped_now()) {
       // the unfinished pass is dropped
-      film = spp_done > 0 ? std::move(kept) : Film(film.width(), film.height(), options.track_variance);
+      film = spp_done > 0 ? std::move(kept) : Film(film.width(), film.height(), options.track_variance, options.aovs);
       break;
     }
     spp_done = s_end;

@@ -67,19 +67,31 @@ void WhittedIntegrator::push(std::vector<PendingRay>& stack, PendingRay ray) con
   stack.push_back(std::move(ray));
 }
 
-Rgb WhittedIntegrator::li(const Ray& camera_ray, Sampler& sampler, RayCounts& counts, std::vector<PendingRay>& stack) const {
-  return trace(camera_ray, nullptr, false, sampler, counts, stack);
+Rgb WhittedIntegrator::li(const Ray& camera_ray, Sampler& sampler, RayCounts& counts, std::vector<PendingRay>& stack,
+                          PrimaryHit* primary) const {
+  return trace(camera_ray, nullptr, false, sampler, counts, stack, primary);
 }
 
 Rgb WhittedIntegrator::li_from_hit(const Ray& camera_ray, const RawHit* first_hit, Sampler& sampler, RayCounts& counts,
-                                   std::vector<PendingRay>& stack) const {
-  return trace(camera_ray, first_hit, true, sampler, counts, stack);
+                                   std::vector<PendingRay>& stack, PrimaryHit* primary) const {
+  return trace(camera_ray, first_hit, true, sampler, counts, stack, primary);
+}
+
+void WhittedIntegrator::record_primary(const PendingRay& pr, const ShadingPoint& sp, const Rgb& albedo) const {
+  // rays looking through a culled back face or a boundary that changes no medium stay camera rays
+  if (!m_primary || m_primary->hit || pr.type != RayType::Camera) return;
+  m_primary->hit = true;
+  m_primary->albedo = albedo;
+  m_primary->normal = sp.ns;
+  m_primary->p = sp.si.p;
 }
 
 Rgb WhittedIntegrator::trace(const Ray& camera_ray, const RawHit* first_hit, bool first_known, Sampler& sampler,
-                             RayCounts& counts, std::vector<PendingRay>& stack) const {
+                             RayCounts& counts, std::vector<PendingRay>& stack, PrimaryHit* primary) const {
   Rgb radiance(0.0f);
   m_truncated = 0.0;
+  m_primary = primary;
+  if (primary) *primary = PrimaryHit{};
   stack.clear();
   PendingRay camera;
   camera.ray = camera_ray;
@@ -126,6 +138,7 @@ Rgb WhittedIntegrator::trace(const Ray& camera_ray, const RawHit* first_hit, boo
     shade(pr, sp, m, sampler, radiance, counts, stack);
   }
   counts.truncated_weight += m_truncated;
+  m_primary = nullptr;
   return radiance;
 }
 
@@ -151,7 +164,10 @@ void WhittedIntegrator::shade(const PendingRay& pr, const ShadingPoint& sp, cons
 
     radiance += pr.weight * (emission + m.ambient);
   }
-  if (!sp.front && !passes_light && m.back_face == BackFace::Black) return;
+  if (!sp.front && !passes_light && m.back_face == BackFace::Black) {
+    record_primary(pr, sp, Rgb(0.0f));  // a black back face is seen, black
+    return;
+  }
 
   // a dielectric boundary: the media on either side decide the relative index
   float eta = 1.0f;
@@ -167,6 +183,7 @@ void WhittedIntegrator::shade(const PendingRay& pr, const ShadingPoint& sp, cons
     beyond = c.after;
   }
   const Bsdf bsdf = make_bsdf(m, sp, m_scene.textures, eta);
+  if (m_primary) record_primary(pr, sp, albedo_of(bsdf));
   const uint8_t lobes_here = lobes(bsdf);
   const bool can_bounce = pr.depth < m_options.max_depth;
   const float lobe_count = (lobes_here & lobe::glossy) && can_bounce ? float(lobe_samples(pr)) : 0.0f;

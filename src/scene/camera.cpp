@@ -76,6 +76,28 @@ Vec2 sample_aperture(const Vec2& u, int blades) {
   return Vec2(r * std::cos(phi), r * std::sin(phi));
 }
 
+void CameraRays::pose_at(float time, Vec3& eye, Vec3& right, Vec3& up, Vec3& forward) const {
+  forward = m_forward, right = m_right, up = m_up, eye = Vec3(0.0f);
+  if (m_key_times.empty()) return;
+  // the pose at this time: positions linearly, orientations by slerp
+  size_t i = 0;
+  while (i + 2 < m_key_times.size() && time > m_key_times[i + 1]) ++i;
+  const float span = m_key_times[i + 1] - m_key_times[i];
+  const float f = span > 0.0f ? std::clamp((time - m_key_times[i]) / span, 0.0f, 1.0f) : 0.0f;
+  eye = glm::mix(m_key_positions[i], m_key_positions[i + 1], f);
+  const Mat3 basis = glm::mat3_cast(glm::slerp(m_key_orientations[i], m_key_orientations[i + 1], f));
+  right = basis[0];
+  up = basis[1];
+  forward = -basis[2];
+}
+
+double CameraRays::view_depth(const Vec3& p, float time) const {
+  if (m_far) return glm::dot(DVec3(p) - m_eye, m_dforward);
+  Vec3 eye, right, up, forward;
+  pose_at(time, eye, right, up, forward);
+  return glm::dot(DVec3(p) - DVec3(eye), glm::normalize(DVec3(forward)));
+}
+
 Ray CameraRays::generate(float x, float y, const Vec2& lens, float time) const {
   const float sx = (2.0f * x * m_inv_width - 1.0f) * m_half_x;
   const float sy = (1.0f - 2.0f * y * m_inv_height) * m_half_y;
@@ -101,19 +123,8 @@ Ray CameraRays::generate(float x, float y, const Vec2& lens, float time) const {
     ray.time = time;
     return ray;
   }
-  Vec3 forward = m_forward, right = m_right, up = m_up, eye(0.0f);
-  if (!m_key_times.empty()) {
-    // the pose at this time: positions linearly, orientations by slerp
-    size_t i = 0;
-    while (i + 2 < m_key_times.size() && time > m_key_times[i + 1]) ++i;
-    const float span = m_key_times[i + 1] - m_key_times[i];
-    const float f = span > 0.0f ? std::clamp((time - m_key_times[i]) / span, 0.0f, 1.0f) : 0.0f;
-    eye = glm::mix(m_key_positions[i], m_key_positions[i + 1], f);
-    const Mat3 basis = glm::mat3_cast(glm::slerp(m_key_orientations[i], m_key_orientations[i + 1], f));
-    right = basis[0];
-    up = basis[1];
-    forward = -basis[2];
-  }
+  Vec3 forward, right, up, eye;
+  pose_at(time, eye, right, up, forward);
   Ray ray;
   ray.time = time;
   if (m_projection == Projection::Perspective) {

@@ -19,8 +19,9 @@ TEST(Resume, AFinishedRenderGoesOnToAHigherSppBitIdentically) {
   const std::string dir = test::temp_dir("resume-more");
   const std::string scene = std::string(LANCER_SOURCE_DIR) + "/scenes/whitted.json";
   // sobol and independent samples do not depend on the spp: the 4 done are the first of 12;
-  // a wide filter and the variance channels too
-  for (const std::string extra : {" --sampler sobol", " --sampler independent --filter gaussian --variance"}) {
+  // a wide filter, the variance channels and the AOVs too
+  for (const std::string extra : {" --sampler sobol", " --sampler independent --filter gaussian --variance",
+                                  " --sampler sobol --filter tent --aov albedo,normal,depth,position --alpha"}) {
     const std::string out = dir + "/more.exr", straight = dir + "/straight.exr";
     std::filesystem::remove(out);
     ASSERT_EQ(run_lancer("render " + scene + small + extra + " --spp 4 -o " + out).exit_code, 0);
@@ -80,6 +81,9 @@ TEST(Resume, TheSceneIsMatchedByCanonicalPathAndContent) {
   r = run_lancer("render " + dir + "/w.json" + small + " --spp 12 --sampler sobol --seed 5 --resume -o " + dir + "/out.exr");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("lancer:seed"), std::string::npos) << r.output;
+  r = run_lancer("render " + dir + "/w.json" + small + " --spp 12 --sampler sobol --aov depth --resume -o " + dir + "/out.exr");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("lancer:aov"), std::string::npos) << r.output;
   r = run_lancer("render " + dir + "/w.json" + small + " --spp 12 --sampler sobol --env 0.2 --resume -o " + dir + "/out.exr");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("lancer:environment"), std::string::npos) << r.output;

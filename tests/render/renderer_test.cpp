@@ -1,6 +1,7 @@
 // The pass loop: where passes begin and end never changes the film (bit for bit, box and wide
 // filters, with variance), and a film stored after some passes and resumed gives the film of the
-// straight render. Both are invariances: the reference is lancer's own single-pass render.
+// straight render, AOVs included. Both are invariances: the reference is lancer's own
+// single-pass render.
 #include "lancer/io/scene_loader.h"
 #include "lancer/render/renderer.h"
 
@@ -25,6 +26,7 @@ RenderOptions options_for(const Scene& s, int pass_spp, int tile, int threads) {
   o.tile_size = tile;
   o.threads = threads;
   o.track_variance = true;
+  o.aovs = aov::all;  // the AOV sums follow the same order as the colour's
   return o;
 }
 

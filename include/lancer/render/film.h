@@ -1,9 +1,11 @@
 // The film: linear RGB radiance per pixel, accumulated as weighted sums (and, on request, the
-// per-pixel variance of the mean); knows no file formats.
+// per-pixel variance of the mean and the AOVs, filtered with the same weights); knows no file
+// formats.
 #pragma once
 
 #include "lancer/core/color.h"
 #include "lancer/core/image.h"
+#include "lancer/render/aov.h"
 
 #include <vector>
 
@@ -12,11 +14,14 @@ namespace lancer {
 class Film {
  public:
   Film() = default;
-  Film(int width, int height, bool track_variance = false);
+  /// aovs: the aov:: bits whose sums the film keeps (in double precision: a constant value
+  /// averages back to itself exactly).
+  Film(int width, int height, bool track_variance = false, uint8_t aovs = 0);
 
   int width() const { return m_width; }
   int height() const { return m_height; }
   bool tracks_variance() const { return !m_sum_sq.empty(); }
+  uint8_t aovs() const { return m_aovs; }
 
   /// A sample of pixel (x, y) with box-filter weight 1 (also counted for the variance).
   void add(int x, int y, const Rgb& radiance) {
@@ -40,6 +45,22 @@ class Film {
     ++m_count[i];
   }
 
+  /// One sample's AOVs, with the weight its colour was given for pixel (x, y). Depth and
+  /// position count hits only (they are averaged over the hits' weights), the rest every sample.
+  void add_aov(int x, int y, const AovSample& s, float weight) {
+    double* a = &m_aov[(size_t(y) * m_width + x) * m_aov_stride];
+    const double w = weight;  // float x float products are exact in double
+    a[0] += w;
+    if (m_off_albedo) a[m_off_albedo] += w * s.albedo.r, a[m_off_albedo + 1] += w * s.albedo.g, a[m_off_albedo + 2] += w * s.albedo.b;
+    if (m_off_normal) a[m_off_normal] += w * s.normal.x, a[m_off_normal + 1] += w * s.normal.y, a[m_off_normal + 2] += w * s.normal.z;
+    if (!s.hit || !m_off_cover) return;
+    a[m_off_cover] += w;
+    if (m_off_depth) a[m_off_depth] += w * s.depth;
+    if (m_off_position) {
+      a[m_off_position] += w * s.position.x, a[m_off_position + 1] += w * s.position.y, a[m_off_position + 2] += w * s.position.z;
+    }
+  }
+
   /// Reconstructed pixel value (weighted mean), black where nothing was added.
   Rgb pixel(int x, int y) const {
     const size_t i = size_t(y) * m_width + x;
@@ -52,7 +73,8 @@ class Film {
   /// All pixels, row-major from the top-left, 3 floats each.
   std::vector<float> rgb() const;
 
-  /// Channels R, G, B (and variance.R, variance.G, variance.B when tracked).
+  /// Channels R, G, B, then as kept: A, variance.R/G/B, albedo.R/G/B, normal.X/Y/Z, Z,
+  /// position.X/Y/Z. Z is +inf and position 0 where no sample hit a surface.
   Image to_image() const;
 
   /// to_image() plus the raw sums (state.* channels), from which from_state restores the film
@@ -69,6 +91,14 @@ class Film {
   std::vector<glm::dvec3> m_sum_sq;  // only with track_variance
   std::vector<glm::dvec3> m_sum_plain;
   std::vector<uint32_t> m_count;
+  // AOV sums, m_aov_stride doubles per pixel: the weight, then each kept AOV at its offset (0 = not kept)
+  uint8_t m_aovs = 0;
+  int m_aov_stride = 0;
+  int m_off_albedo = 0, m_off_normal = 0, m_off_cover = 0, m_off_depth = 0, m_off_position = 0;
+  std::vector<double> m_aov;
+
+  /// The AOV sums' names, one per double of a pixel (their state.* channels).
+  std::vector<std::string> aov_sum_names() const;
 
 };
 

@@ -22,6 +22,7 @@ struct RenderOptions {
   SamplerKind sampler = SamplerKind::Stratified;
   PixelFilter filter;           // box of radius 0.5 = each sample counts for its own pixel only
   bool track_variance = false;  // the film also estimates each pixel's variance of the mean
+  uint8_t aovs = 0;             // aov:: bits: the film also keeps these, filtered like the colour
   /// Pixel bounds [x0, x1) x [y0, y1) to render; empty (x1 <= x0) = the whole image. Pixels
   /// depend only on (pixel, sample, seed), so crops assemble into the full-frame image exactly.
   int crop_x0 = 0, crop_x1 = 0, crop_y0 = 0, crop_y1 = 0;

@@ -8,6 +8,7 @@
 #include "lancer/bsdf/bsdf.h"
 #include "lancer/core/color.h"
 #include "lancer/core/ray.h"
+#include "lancer/render/aov.h"
 #include "lancer/render/ray_counts.h"
 #include "lancer/render/ray_offset.h"
 #include "lancer/render/sampler.h"
@@ -58,16 +59,20 @@ class WhittedIntegrator {
   WhittedIntegrator(const Scene& scene, const IntegratorOptions& options);
 
   /// Radiance along a camera ray. `stack` is scratch space reused across calls (no recursion:
-  /// any max_depth is safe for the thread's stack).
-  Rgb li(const Ray& ray, Sampler& sampler, RayCounts& counts, std::vector<PendingRay>& stack) const;
+  /// any max_depth is safe for the thread's stack). With `primary`, also the ray's first
+  /// visible hit (for the AOVs); it does not change the radiance.
+  Rgb li(const Ray& ray, Sampler& sampler, RayCounts& counts, std::vector<PendingRay>& stack,
+         PrimaryHit* primary = nullptr) const;
   /// The same, with the camera ray's closest hit already found (a packet query): first_hit is
   /// null for a miss.
   Rgb li_from_hit(const Ray& ray, const RawHit* first_hit, Sampler& sampler, RayCounts& counts,
-                  std::vector<PendingRay>& stack) const;
+                  std::vector<PendingRay>& stack, PrimaryHit* primary = nullptr) const;
 
  private:
   Rgb trace(const Ray& ray, const RawHit* first_hit, bool first_known, Sampler& sampler, RayCounts& counts,
-            std::vector<PendingRay>& stack) const;
+            std::vector<PendingRay>& stack, PrimaryHit* primary) const;
+  /// Keeps the camera ray's first visible hit in m_primary (once per li() call).
+  void record_primary(const PendingRay& pr, const ShadingPoint& sp, const Rgb& albedo) const;
   void shade(const PendingRay& pr, const ShadingPoint& sp, const Material& m, Sampler& sampler, Rgb& radiance,
              RayCounts& counts, std::vector<PendingRay>& stack) const;
   void scatter_delta(const PendingRay& pr, const ShadingPoint& sp, const Bsdf& bsdf, const MediumStack& beyond, float eta,
@@ -92,6 +97,7 @@ class WhittedIntegrator {
   IntegratorOptions m_options;
   // weight of rays cut in the current li() call; one integrator per thread (see renderer)
   mutable double m_truncated = 0.0;
+  mutable PrimaryHit* m_primary = nullptr;  // the current li() call's, or null
 };
 
 }  // namespace lancer

@@ -60,11 +60,18 @@ class CameraRays {
 
   Vec3 forward() const { return m_forward; }
 
+  /// Camera-space depth of render-space point p at shutter time `time`: its distance from the
+  /// eye along the view axis (OpenEXR's Z).
+  double view_depth(const Vec3& p, float time = 0.0f) const;
+
  private:
   Projection m_projection = Projection::Perspective;
   Vec3 m_forward{0.0f, 0.0f, -1.0f};
   Vec3 m_right{1.0f, 0.0f, 0.0f};
   Vec3 m_up{0.0f, 1.0f, 0.0f};
+  /// The pose at normalised shutter time `time` (the static one without motion).
+  void pose_at(float time, Vec3& eye, Vec3& right, Vec3& up, Vec3& forward) const;
+
   float m_half_y = 0.36f;  // tan(fov/2) for perspective, half height for orthographic
   float m_half_x = 0.36f;
   float m_inv_width = 1.0f;
