@@ -4,6 +4,7 @@
 #include "lancer/io/image_reader.h"
 #include "lancer/io/image_writer.h"
 
+#include <future>
 #include <memory>
 
 namespace lancer::app {
@@ -20,8 +21,10 @@ Command add_compare_command(CLI::App& app) {
   add_compare_options(cmd, args->compare);
   return [args] {
     if (!args->compare.diff.empty()) check_output_path(args->compare.diff);  // before the work, like every output
+    // the two files are decoded side by side (each decode is itself threaded by OpenEXR)
+    auto reference_read = std::async(std::launch::async, [&] { return read_image(args->reference); });
     const Image test = read_image(args->test);
-    const Image reference = read_image(args->reference);
+    const Image reference = reference_read.get();
     return run_comparison(test, args->test, reference, args->reference, args->compare);
   };
 }

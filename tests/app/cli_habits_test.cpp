@@ -105,7 +105,7 @@ TEST(CliHabits, QuietVerboseAndVersion) {
   EXPECT_TRUE(has(r, "camera perspective")) << r.output;
   r = run_lancer("--version");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* part : {"lancer 0.", "(commit ", "Embree 3.", "OpenImageIO 2.", "TBB 20", "tinygltf 2."})
+  for (const char* part : {"lancer 0.", "(commit ", "Embree 3.", "OpenEXR 3.", "OpenImageIO 2.", "TBB 20", "tinygltf 2."})
     EXPECT_TRUE(has(r, part)) << part << " in " << r.output;
 }
 

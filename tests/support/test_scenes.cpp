@@ -33,7 +33,9 @@ Scene plane_with_point_light(float albedo, float intensity, const DVec3& light, 
   return s;
 }
 
-RunResult run_lancer(const std::string& args) { return run_shell("LANCER " + args); }
+RunResult run_lancer(const std::string& args, const std::string& env) {
+  return run_shell((env.empty() ? "" : "env " + env + " ") + "LANCER " + args);
+}
 
 RunResult run_shell(const std::string& command) {
   RunResult r;

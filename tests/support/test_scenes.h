@@ -17,8 +17,9 @@ struct RunResult {
   std::string output;  // stdout and stderr together
 };
 
-/// Runs `lancer <args>` (args already shell-quoted where needed).
-RunResult run_lancer(const std::string& args);
+/// Runs `lancer <args>` (args already shell-quoted where needed), with environment assignments
+/// `env` ("NAME=value ...") when given.
+RunResult run_lancer(const std::string& args, const std::string& env = "");
 
 /// Runs a shell command line (stdout and stderr together); LANCER in it is replaced by the binary.
 RunResult run_shell(const std::string& command);
