@@ -9,7 +9,7 @@ list(APPEND LANCER_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/support/test_scenes.
      ${CMAKE_CURRENT_SOURCE_DIR}/support/chi2.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/support/gltf_render.cpp)
 add_executable(lancer_tests ${LANCER_TEST_SOURCES})
-target_link_libraries(lancer_tests PRIVATE lancer_core GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(lancer_tests PRIVATE lancer_core GTest::gtest_main nlohmann_json::nlohmann_json Imath::Imath)
 target_include_directories(lancer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lancer_tests PRIVATE
   LANCER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

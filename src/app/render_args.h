@@ -45,6 +45,8 @@ struct RenderArgs {
   bool variance = false;
   std::string aov;             // --aov albedo,normal,depth,...
   bool alpha = false;          // --alpha
+  bool half = false;           // --half: half-float EXR
+  int bits = 8;                // --bits: display outputs' integer depth
   std::string compare_reference;
   CompareArgs compare;
   // splitting and animation

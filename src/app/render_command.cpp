@@ -46,7 +46,8 @@ int run_render(const RenderArgs& a) {
 }
 
 void add_image_options(CLI::App* cmd, RenderArgs& a) {
-  cmd->add_option("-o,--output", a.outputs, "Output image(s): .exr (linear float), .png/.jpg (sRGB); repeatable")
+  cmd->add_option("-o,--output", a.outputs, "Output image(s) by extension: .exr (linear float, every channel), .tif/.hdr "
+                  "(linear float RGB), .png/.jpg and every other format OpenImageIO writes (sRGB); repeatable")
       ->default_str("render.png");
   cmd->add_option("--spp", a.spp, "Samples per pixel")->check(CLI::Range(1, 1 << 20));
   cmd->add_option("--width", a.width, "Image width in pixels (alone: the height follows the scene's aspect ratio)")
@@ -65,6 +66,8 @@ void add_image_options(CLI::App* cmd, RenderArgs& a) {
                   "(normal.X/Y/Z, world space), depth (Z, along the view axis), position (position.X/Y/Z), alpha (A); "
                   "comma-separated (docs/aov.md)");
   cmd->add_flag("--alpha", a.alpha, "Also write an alpha channel A: the share of the pixel's samples that hit a surface");
+  cmd->add_flag("--half", a.half, "EXR outputs: colour and AOVs as half floats (the render state stays float)");
+  cmd->add_option("--bits", a.bits, "Bits per channel of display-encoded outputs: 8 (default) or 16 (PNG, PPM, SGI, DPX, IFF, RLA)");
 }
 
 void add_camera_options(CLI::App* cmd, RenderArgs& a) {

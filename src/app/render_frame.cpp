@@ -4,6 +4,7 @@
 
 #include "app/interrupt.h"
 #include "app/limits.h"
+#include "app/output_options.h"
 #include "app/progress_bar.h"
 #include "app/render_setup.h"
 #include "app/resume.h"
@@ -83,6 +84,7 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
   if ((a.checkpoint > 0.0 || a.resume) && exr_output.empty()) throw UsageError("--checkpoint and --resume need an .exr output");
   const uint8_t aovs = uint8_t((a.aov.empty() ? 0 : parse_aov_list(a.aov)) | (a.alpha ? aov::alpha : 0));
   if ((aovs & ~aov::alpha) && exr_output.empty()) throw UsageError("--aov needs an .exr output (the AOVs are EXR channels)");
+  check_output_options(a, outputs);
   std::optional<Image> reference;
   if (!a.compare_reference.empty()) reference = read_image(a.compare_reference);
 
@@ -227,7 +229,7 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
     const int sig = received_signal();
     if (result.spp_done > 0) {
       const auto [img, m] = state_image(result.film, result.spp_done, true);
-      for (const auto& out : outputs) write_image(out, img, m, a.exposure);
+      for (const auto& out : outputs) write_image(out, img, m, output_format(a, out, img));
     }
     if (a.progress == "json") {
       fmt::print(stderr, "{{\"progress\": {:.6f}, \"interrupted\": true, \"spp_done\": {}, \"spp\": {}, \"elapsed_s\": {:.3f}}}\n",
@@ -241,7 +243,7 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
   }
   auto [image, final_metadata] = state_image(result.film, rs.spp, false);
   final_metadata.push_back({"lancer:render_time", float(result.seconds)});
-  for (const auto& out : outputs) write_image(out, image, final_metadata, a.exposure);
+  for (const auto& out : outputs) write_image(out, image, final_metadata, output_format(a, out, image));
 
   const RayCounts& c = result.counts;
   if (a.progress == "json") {

@@ -26,12 +26,32 @@ struct FileFormat {
   const char* format;
   ImageKind kind;
   bool native;  // lancer's own EXR path (no OpenImageIO)
+  bool linear;  // float values as rendered; else display-encoded integers
+  bool alpha;   // holds an alpha channel
+  bool bits16;  // display formats: holds 16 bits per channel
 };
+// every format OpenImageIO 2.4 writes to a file, but its terminal, null and zfile outputs and
+// JPEG 2000 (Debian 12's build writes files no reader takes, oiiotool's own included)
 constexpr FileFormat file_formats[] = {
-    {".exr", "openexr", ImageKind::Exr, true},
-    {".png", "png", ImageKind::Display, false},
-    {".jpg", "jpeg", ImageKind::Display, false},
-    {".jpeg", "jpeg", ImageKind::Display, false},
+    {".exr", "openexr", ImageKind::Exr, true, true, true, false},
+    {".png", "png", ImageKind::Display, false, false, true, true},
+    {".jpg", "jpeg", ImageKind::Display, false, false, false, false},
+    {".jpeg", "jpeg", ImageKind::Display, false, false, false, false},
+    {".tif", "tiff", ImageKind::Display, false, true, true, true},
+    {".tiff", "tiff", ImageKind::Display, false, true, true, true},
+    {".hdr", "hdr", ImageKind::Display, false, true, false, false},
+    {".fits", "fits", ImageKind::Display, false, true, false, false},
+    {".bmp", "bmp", ImageKind::Display, false, false, false, false},
+    {".tga", "targa", ImageKind::Display, false, false, true, false},
+    {".webp", "webp", ImageKind::Display, false, false, true, false},
+    {".ppm", "pnm", ImageKind::Display, false, false, false, true},
+    {".pnm", "pnm", ImageKind::Display, false, false, false, true},
+    {".sgi", "sgi", ImageKind::Display, false, false, true, true},
+    {".rgb", "sgi", ImageKind::Display, false, false, true, true},
+    {".dpx", "dpx", ImageKind::Display, false, false, true, true},
+    {".iff", "iff", ImageKind::Display, false, false, true, true},
+    {".rla", "rla", ImageKind::Display, false, false, true, true},
+    {".gif", "gif", ImageKind::Display, false, false, false, false},
 };
 
 std::string lower_extension(const std::string& path) {
@@ -44,7 +64,7 @@ const FileFormat& file_format(const std::string& path) {
   const std::string ext = lower_extension(path);
   for (const FileFormat& f : file_formats)
     if (ext == f.extension) return f;
-  throw UsageError(fmt::format("{}: unsupported output extension \"{}\" (use .exr, .png or .jpg)", path, ext));
+  throw UsageError(fmt::format("{}: unsupported output extension \"{}\" (lancer writes {})", path, ext, output_extensions()));
 }
 
 char g_temp_path[4096] = {0};  // read by signal handlers: plain storage, set before the file exists
@@ -55,6 +75,17 @@ const char* image_write_in_progress() { return g_temp_path; }
 
 ImageKind image_kind_for(const std::string& path) { return file_format(path).kind; }
 
+FormatTraits format_traits(const std::string& path) {
+  const FileFormat& f = file_format(path);
+  return {f.kind, f.format, f.linear, f.alpha, f.bits16};
+}
+
+std::string output_extensions() {
+  std::string s;
+  for (const FileFormat& f : file_formats) s += (s.empty() ? "" : ", ") + std::string(f.extension);
+  return s;
+}
+
 OutputFormat output_format_for(const std::string& path, const Image& image, float exposure_ev, bool encode_srgb) {
   const FileFormat& f = file_format(path);
   OutputFormat out;
@@ -63,6 +94,9 @@ OutputFormat output_format_for(const std::string& path, const Image& image, floa
     out.channels = image.channels;
     out.pixel_type = PixelType::Float;
     out.compression = "zip";
+  } else if (f.linear) {
+    out.channels.assign(image.channels.begin(), image.channels.begin() + std::min<ptrdiff_t>(3, image.channel_count()));
+    out.pixel_type = PixelType::Float;
   } else {
     out.channels.assign(image.channels.begin(), image.channels.begin() + std::min<ptrdiff_t>(3, image.channel_count()));
     out.pixel_type = PixelType::UInt8;

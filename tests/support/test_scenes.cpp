@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -40,7 +41,12 @@ RunResult run_lancer(const std::string& args, const std::string& env) {
 RunResult run_shell(const std::string& command) {
   RunResult r;
   std::string cmd = command;
-  for (size_t at = cmd.find("LANCER"); at != std::string::npos; at = cmd.find("LANCER", at + 1)) cmd.replace(at, 6, LANCER_BINARY);
+  // the word LANCER, not LANCER_OIIO_MODULE and the like
+  auto word_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (size_t at = cmd.find("LANCER"); at != std::string::npos; at = cmd.find("LANCER", at + 1)) {
+    if ((at > 0 && word_char(cmd[at - 1])) || (at + 6 < cmd.size() && word_char(cmd[at + 6]))) continue;
+    cmd.replace(at, 6, LANCER_BINARY);
+  }
   cmd = "{ " + cmd + "; } 2>&1";
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return r;

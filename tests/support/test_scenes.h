@@ -21,7 +21,7 @@ struct RunResult {
 /// `env` ("NAME=value ...") when given.
 RunResult run_lancer(const std::string& args, const std::string& env = "");
 
-/// Runs a shell command line (stdout and stderr together); LANCER in it is replaced by the binary.
+/// Runs a shell command line (stdout and stderr together); the word LANCER in it is replaced by the binary.
 RunResult run_shell(const std::string& command);
 
 /// A fresh empty folder under the system temp dir.

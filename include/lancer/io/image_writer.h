@@ -29,13 +29,35 @@ struct OutputFormat {
   bool srgb = true;                   // display only: apply the sRGB curve
   float exposure_ev = 0.0f;           // display only
   std::string compression;            // EXR: "zip" (default), "none", "rle", "zips", "piz", "pxr24"
+  /// EXR: a pixel type per written channel (empty: pixel_type for all), e.g. half colour with
+  /// float render state.
+  std::vector<PixelType> channel_types;
+  /// Index in `channels` of the alpha channel (coverage), or -1. Display encoding leaves it
+  /// linear and divides the colour by it first (PNG and the like store straight alpha).
+  int alpha_channel = -1;
 };
+
+/// What a file format holds (from the extension's row).
+struct FormatTraits {
+  ImageKind kind = ImageKind::Display;
+  const char* name = "";   // OpenImageIO's format name
+  bool linear = false;     // float values as rendered (EXR, TIFF, HDR, FITS); else display-encoded integers
+  bool alpha = false;      // can hold an alpha channel
+  bool bits16 = false;     // display formats: can hold 16 bits per channel
+};
+
+/// The traits of path's format; throws UsageError for an unknown extension.
+FormatTraits format_traits(const std::string& path);
+
+/// The output extensions lancer writes, for messages (".exr, .png, ...").
+std::string output_extensions();
 
 /// Kind of image for path's extension (.exr; .png, .jpg, .jpeg); throws UsageError otherwise.
 ImageKind image_kind_for(const std::string& path);
 
-/// The default format of path for image: EXR every channel as 32-bit float, ZIP; PNG/JPEG the
-/// first three channels (linear RGB), display-encoded (sRGB unless encode_srgb is false), 8 bits.
+/// The default format of path for image: EXR every channel as 32-bit float, ZIP; TIFF, HDR and
+/// FITS the first three channels as 32-bit float, linear; PNG, JPEG and the other display formats
+/// the first three channels (linear RGB), display-encoded (sRGB unless encode_srgb is false), 8 bits.
 OutputFormat output_format_for(const std::string& path, const Image& image, float exposure_ev = 0.0f,
                                bool encode_srgb = true);
 

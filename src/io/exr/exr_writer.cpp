@@ -30,6 +30,11 @@ Imf::Compression compression_of(const std::string& name) {
   throw std::runtime_error(fmt::format("unknown EXR compression \"{}\"", name));
 }
 
+/// The type channel c of format is written in.
+PixelType channel_type(const OutputFormat& format, size_t c) {
+  return c < format.channel_types.size() ? format.channel_types[c] : format.pixel_type;
+}
+
 Imf::Header header_for(const Image& image, const OutputFormat& format, const ImageMetadata& metadata) {
   const Imath::Box2i data({image.x, image.y}, {image.x + image.width - 1, image.y + image.height - 1});
   Imath::Box2i display({0, 0}, {image.width - 1, image.height - 1});
@@ -41,8 +46,9 @@ Imf::Header header_for(const Image& image, const OutputFormat& format, const Ima
   Imf::Header header(display, data);
   header.compression() = compression_of(format.compression);
   header.zipCompressionLevel() = 4;  // OpenImageIO's default, which wrote lancer's EXRs before
-  const Imf::PixelType type = format.pixel_type == PixelType::Half ? Imf::HALF : Imf::FLOAT;
-  for (const auto& name : format.channels) header.channels().insert(name, Imf::Channel(type));
+  for (size_t c = 0; c < format.channels.size(); ++c) {
+    header.channels().insert(format.channels[c], Imf::Channel(channel_type(format, c) == PixelType::Half ? Imf::HALF : Imf::FLOAT));
+  }
   header.insert("Software", Imf::StringAttribute("lancer"));
   for (const auto& [key, value] : metadata) {
     if (const int* i = std::get_if<int>(&value)) header.insert(key, Imf::IntAttribute(*i));
@@ -61,8 +67,11 @@ void use_all_cores() {
 
 void write_exr(const std::string& file, const Image& image, const OutputFormat& format, const ImageMetadata& metadata) {
   if (format.display) throw std::runtime_error("EXR holds linear values, not display-encoded ones");
-  if (format.pixel_type != PixelType::Float && format.pixel_type != PixelType::Half) {
-    throw std::runtime_error("EXR pixels are float or half");
+  bool any_half = false;
+  for (size_t c = 0; c < std::max(format.channels.size(), size_t(1)); ++c) {
+    const PixelType t = channel_type(format, c);
+    if (t != PixelType::Float && t != PixelType::Half) throw std::runtime_error("EXR pixels are float or half");
+    any_half = any_half || t == PixelType::Half;
   }
   std::vector<int> index;
   for (const auto& name : format.channels) {
@@ -75,11 +84,11 @@ void write_exr(const std::string& file, const Image& image, const OutputFormat& 
   const Imath::Box2i data = header.dataWindow();
   const size_t nc = image.channels.size(), row = nc * size_t(image.width);
   std::vector<half> halves;
-  if (format.pixel_type == PixelType::Half) halves.assign(image.pixels.begin(), image.pixels.end());
+  if (any_half) halves.assign(image.pixels.begin(), image.pixels.end());
   Imf::FrameBuffer fb;
   for (size_t c = 0; c < index.size(); ++c) {
     const size_t k = size_t(index[c]);
-    if (format.pixel_type == PixelType::Half) {
+    if (channel_type(format, c) == PixelType::Half) {
       fb.insert(format.channels[c], Imf::Slice::Make(Imf::HALF, halves.data() + k, data, sizeof(half) * nc, sizeof(half) * row));
     } else {
       fb.insert(format.channels[c], Imf::Slice::Make(Imf::FLOAT, image.pixels.data() + k, data, sizeof(float) * nc, sizeof(float) * row));

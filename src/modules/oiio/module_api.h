@@ -12,7 +12,7 @@
 namespace lancer::oiio {
 
 /// Bump when ModuleApi, Image, OutputFormat or ImageMetadata change.
-inline constexpr int module_abi = 1;
+inline constexpr int module_abi = 2;
 
 struct ModuleApi {
   int abi;

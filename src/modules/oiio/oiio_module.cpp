@@ -109,9 +109,15 @@ bool encoded_buffer(const Image& image, const OutputFormat& format, OIIO::ImageB
     order.push_back(int(it - image.channels.begin()));
   }
   buf = OIIO::ImageBufAlgo::channels(all, int(order.size()), order);
+  const int alpha = format.alpha_channel;
+  if (alpha >= 0) buf.specmod().alpha_channel = alpha;
   if (format.display) {
-    OIIO::ImageBuf exposed = OIIO::ImageBufAlgo::mul(buf, std::exp2(format.exposure_ev));
-    OIIO::ImageBuf encoded = format.srgb ? OIIO::ImageBufAlgo::colorconvert(exposed, "linear", "sRGB") : exposed;
+    // straight alpha: the colour divided by the coverage, then encoded; the alpha stays linear
+    if (alpha >= 0) buf = OIIO::ImageBufAlgo::unpremult(buf);
+    std::vector<float> gain(size_t(buf.nchannels()), std::exp2(format.exposure_ev));
+    if (alpha >= 0) gain[size_t(alpha)] = 1.0f;
+    OIIO::ImageBuf exposed = OIIO::ImageBufAlgo::mul(buf, gain);
+    OIIO::ImageBuf encoded = format.srgb ? OIIO::ImageBufAlgo::colorconvert(exposed, "linear", "sRGB", false) : exposed;
     buf = OIIO::ImageBufAlgo::clamp(encoded, 0.0f, 1.0f);
   }
   if (buf.has_error()) {
@@ -127,6 +133,10 @@ bool write_image(const std::string& file, const std::string& format_path, const 
   if (!encoded_buffer(image, format, buf, error)) return false;
   OIIO::ImageSpec spec(image.width, image.height, buf.nchannels(), type_of(format.pixel_type));
   spec.channelnames = buf.spec().channelnames;
+  if (format.alpha_channel >= 0) {
+    spec.alpha_channel = format.alpha_channel;
+    if (format.display) spec.attribute("oiio:UnassociatedAlpha", 1);  // already straight: no second division
+  }
   if (!format.display && (image.full_width > 0 || image.x != 0 || image.y != 0)) {
     // a crop: data window at (x, y), display window the full image
     spec.x = image.x;
