@@ -109,7 +109,7 @@ TEST(ImageIo, FailedWritesLeaveNoFileAndNameThePath) {
   EXPECT_THROW(write_image(dir + "/y.exr", img, {}, format), std::runtime_error);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 0);
   EXPECT_THROW(check_output_path(dir + "/missing/z.exr"), UsageError);
-  EXPECT_THROW(check_output_path(dir + "/z.tif"), UsageError);
+  EXPECT_THROW(check_output_path(dir + "/z.xyz"), UsageError);  // an extension no row has (.tif is written now)
 }
 
 TEST(ImageIo, UnreadableFilesAreUsageErrorsNamingTheFile) {
