@@ -68,10 +68,19 @@ set_source_files_properties(src/io/image_module.cpp PROPERTIES COMPILE_DEFINITIO
   "LANCER_MODULE_RELATIVE_DIR=\"${LANCER_MODULE_RELATIVE_DIR}\";LANCER_BUILD_MODULE_DIR=\"${CMAKE_BINARY_DIR}\"")
 add_dependencies(lancer_core lancer_oiio)
 
+# The commit for `lancer --version`, refreshed at every build (the file changes only with the commit).
+add_custom_target(lancer_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/commit.cpp -P ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/commit.cpp
+  COMMENT "Recording the git commit")
+
 file(GLOB_RECURSE LANCER_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
-add_executable(lancer ${LANCER_APP_SOURCES})
+add_executable(lancer ${LANCER_APP_SOURCES} ${CMAKE_BINARY_DIR}/generated/commit.cpp)
+add_dependencies(lancer lancer_commit)
 target_link_libraries(lancer PRIVATE lancer_core CLI11::CLI11 fmt::fmt TBB::tbb nlohmann_json::nlohmann_json)
 target_include_directories(lancer PRIVATE src)
+# tinygltf has no version macro: its package version, for `lancer --version`
+target_compile_definitions(lancer PRIVATE LANCER_TINYGLTF_VERSION="${TinyGLTF_VERSION}")
 
 install(TARGETS lancer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS lancer_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lancer)

@@ -2,6 +2,7 @@
 #include "app/commands.h"
 #include "app/compare_options.h"
 #include "lancer/io/image_reader.h"
+#include "lancer/io/image_writer.h"
 
 #include <future>
 #include <memory>
@@ -19,6 +20,7 @@ Command add_compare_command(CLI::App& app) {
   cmd->add_option("reference", args->reference, "Reference image")->required();
   add_compare_options(cmd, args->compare);
   return [args] {
+    if (!args->compare.diff.empty()) check_output_path(args->compare.diff);  // before the work, like every output
     // the two files are decoded side by side (each decode is itself threaded by OpenEXR)
     auto reference_read = std::async(std::launch::async, [&] { return read_image(args->reference); });
     const Image test = read_image(args->test);

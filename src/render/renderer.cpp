@@ -23,10 +23,15 @@ struct ThreadState {
       : integrator(scene, options), recorder(record ? std::make_unique<RayRecorder>() : nullptr) {
     if (record) recording.emplace(scene, options, RecordingRayTap{recorder.get()});
   }
-  /// Radiance along a camera ray (first_hit: its packet query's result, or null for a miss).
-  Rgb li(const Ray& ray, const RawHit* first_hit, bool first_known, Sampler& sampler) {
-    if (recording) return first_known ? recording->li_from_hit(ray, first_hit, sampler, counts, stack) : recording->li(ray, sampler, counts, stack);
-    return first_known ? integrator.li_from_hit(ray, first_hit, sampler, counts, stack) : integrator.li(ray, sampler, counts, stack);
+  /// Radiance along a camera ray (first_hit: its packet query's result, or null for a miss), and
+  /// its first visible hit for the AOVs when primary is given.
+  Rgb li(const Ray& ray, const RawHit* first_hit, bool first_known, Sampler& sampler, PrimaryHit* primary) {
+    if (recording) {
+      return first_known ? recording->li_from_hit(ray, first_hit, sampler, counts, stack, primary)
+                         : recording->li(ray, sampler, counts, stack, primary);
+    }
+    return first_known ? integrator.li_from_hit(ray, first_hit, sampler, counts, stack, primary)
+                       : integrator.li(ray, sampler, counts, stack, primary);
   }
   WhittedIntegrator integrator;  // one per thread: it keeps per-call scratch state
   std::unique_ptr<RayRecorder> recorder;                  // with options.record_rays
@@ -59,7 +64,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   const int cy0 = cropped ? std::clamp(options.crop_y0, 0, rs.height) : 0, cy1 = cropped ? std::clamp(options.crop_y1, 0, rs.height) : rs.height;
   out.x0 = cx0;
   out.y0 = cy0;
-  out.film = Film(cx1 - cx0, cy1 - cy0, options.track_variance);
+  out.film = Film(cx1 - cx0, cy1 - cy0, options.track_variance, options.aovs);
   const int tile = std::max(1, options.tile_size);
   // tiles are laid on the full image's grid, so a crop renders each pixel as the full frame does
   const int tx_first = cx0 / tile, ty_first = cy0 / tile;
@@ -77,29 +82,49 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   const PixelFilter& filter = options.filter;
   const bool moving = scene.has_motion();
   const bool packets = options.camera_packets;
+  const bool aovs = options.aovs != 0;
+  const DVec3 world_origin = scene.render_origin();
   const bool own_pixel_only = filter.kind == FilterKind::Box && filter.radius <= 0.5f;
   // samples of pixels this far outside a tile still reach its pixels through the filter
   const int margin = own_pixel_only ? 0 : int(std::ceil(filter.radius - 0.5f));
 
   int s_begin = 0, s_end = 0;  // the current pass's sample range
-  Film pass_film;
+  Film& film = out.film;        // tiles add straight into it: each pixel belongs to one tile
+  auto stopped_now = [&] { return options.stop && options.stop->load(std::memory_order_relaxed) >= 2; };
   auto render_tile = [&](int t) {
-    if (options.stop && options.stop->load() >= 2) return;  // abandon the pass
+    if (stopped_now()) return;  // abandon the pass
     ThreadState& state = states.local();
     Sampler sampler(options.sampler, rs.spp, rs.seed);
     const int x0 = std::max(cx0, (tx_first + t % tiles_x) * tile), y0 = std::max(cy0, (ty_first + t / tiles_x) * tile);
     const int x1 = std::min((tx_first + t % tiles_x + 1) * tile, cx1), y1 = std::min((ty_first + t / tiles_x + 1) * tile, cy1);
+    // the per-sample lambdas are forced inline: out of line they cost 15 to 30 instructions per
+    // sample (callgrind), about 10 % of this loop's own work
     // the film's share of one sample: its own pixel, or every pixel of the tile its filter reaches
-    auto accumulate = [&](int sx, int sy, float px, float py, bool inside, Rgb l) {
+    // the AOVs of a sample, from its camera ray's first visible hit
+    auto aov_sample = [&](const PrimaryHit& h, float time) {
+      AovSample a;
+      if (!h.hit) return a;
+      a.hit = true;
+      a.albedo = h.albedo;
+      a.normal = h.normal;
+      a.depth = float(camera.view_depth(h.p, time));
+      a.position = Vec3(DVec3(h.p) + world_origin);
+      return a;
+    };
+    auto accumulate = [&](int sx, int sy, float px, float py, bool inside, Rgb l, const PrimaryHit& h, float time)
+                          __attribute__((always_inline)) {
       if (!is_finite(l)) {
         if (inside) ++state.counts.nonfinite_samples;
         l = Rgb(0.0f);
       }
+      AovSample a;
+      if (aovs) a = aov_sample(h, time);
       if (own_pixel_only) {
-        pass_film.add(sx - cx0, sy - cy0, l);
+        film.add(sx - cx0, sy - cy0, l);
+        if (aovs) film.add_aov(sx - cx0, sy - cy0, a, 1.0f);
         return;
       }
-      if (inside) pass_film.add_to_variance(sx - cx0, sy - cy0, l);
+      if (inside) film.add_to_variance(sx - cx0, sy - cy0, l);
       const int tx0 = std::max(x0, int(std::floor(px - filter.radius - 0.5f)));
       const int tx1 = std::min(x1 - 1, int(std::ceil(px + filter.radius - 0.5f)));
       const int ty0 = std::max(y0, int(std::floor(py - filter.radius - 0.5f)));
@@ -107,7 +132,10 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
       for (int ty = ty0; ty <= ty1; ++ty) {
         for (int tx = tx0; tx <= tx1; ++tx) {
           const float w = filter.eval(float(tx) + 0.5f - px, float(ty) + 0.5f - py);
-          if (w != 0.0f) pass_film.add_weighted(tx - cx0, ty - cy0, l, w);
+          if (w != 0.0f) {
+            film.add_weighted(tx - cx0, ty - cy0, l, w);
+            if (aovs) film.add_aov(tx - cx0, ty - cy0, a, w);
+          }
         }
       }
     };
@@ -122,7 +150,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
     RawHit hits[16];
     bool hit[16];
     int queued = 0;
-    auto flush = [&] {
+    auto flush = [&]() __attribute__((always_inline)) {
       if (queued == 0) return;
       if (state.recorder) {
         for (int i = 0; i < queued; ++i) state.recorder->rays.push_back({rays[i], false, true});
@@ -131,31 +159,43 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
       for (int i = 0; i < queued; ++i) {
         const CameraSample& c = batch[i];
         sampler.start(c.sx, c.sy, c.s);
-        accumulate(c.sx, c.sy, c.px, c.py, c.inside,
-                   state.li(rays[i], hit[i] ? &hits[i] : nullptr, true, sampler));
+        PrimaryHit h;
+        const Rgb l = state.li(rays[i], hit[i] ? &hits[i] : nullptr, true, sampler, aovs ? &h : nullptr);
+        accumulate(c.sx, c.sy, c.px, c.py, c.inside, l, h, rays[i].time);
       }
       queued = 0;
     };
-    // source pixels in raster order, then samples in index order: each target pixel receives its
-    // contributions in the same order whatever the tile size, so images are bit-identical
-    for (int sy = std::max(0, y0 - margin); sy < std::min(rs.height, y1 + margin); ++sy) {
-      for (int sx = std::max(0, x0 - margin); sx < std::min(rs.width, x1 + margin); ++sx) {
-        const bool inside = sx >= x0 && sx < x1 && sy >= y0 && sy < y1;
-        for (int s = s_begin; s < s_end; ++s) {
-          sampler.start(sx, sy, s);
-          const Vec2 jitter = sampler.get_2d_at(Sampler::pixel_dimension);
-          const float px = float(sx) + jitter.x, py = float(sy) + jitter.y;
-          // lens and time samples only for scenes that use them
-          const Vec2 lens = camera.has_aperture() ? sampler.get_2d_at(Sampler::lens_dimension) : Vec2(0.5f);
-          const float time = moving ? sampler.get_1d_at(Sampler::time_dimension) : 0.0f;
-          const Ray ray = camera.generate(px, py, lens, time);
-          if (packets) {
-            batch[queued] = {sx, sy, s, px, py, inside};
-            rays[queued] = ray;
-            if (++queued == 16) flush();
-            continue;
-          }
-          accumulate(sx, sy, px, py, inside, state.li(ray, nullptr, false, sampler));
+    auto trace = [&](int sx, int sy, int s, bool inside) __attribute__((always_inline)) {
+      sampler.start(sx, sy, s);
+      const Vec2 jitter = sampler.get_2d_at(Sampler::pixel_dimension);
+      const float px = float(sx) + jitter.x, py = float(sy) + jitter.y;
+      // lens and time samples only for scenes that use them
+      const Vec2 lens = camera.has_aperture() ? sampler.get_2d_at(Sampler::lens_dimension) : Vec2(0.5f);
+      const float time = moving ? sampler.get_1d_at(Sampler::time_dimension) : 0.0f;
+      const Ray ray = camera.generate(px, py, lens, time);
+      if (packets) {
+        batch[queued] = {sx, sy, s, px, py, inside};
+        rays[queued] = ray;
+        if (++queued == 16) flush();
+        return;
+      }
+      PrimaryHit h;
+      const Rgb l = state.li(ray, nullptr, false, sampler, aovs ? &h : nullptr);
+      accumulate(sx, sy, px, py, inside, l, h, ray.time);
+    };
+    // each target pixel receives its contributions in one order whatever the tile size and the
+    // passes: by sample index, and for one sample index by source pixel in raster order
+    const int ry0 = std::max(0, y0 - margin), ry1 = std::min(rs.height, y1 + margin);
+    const int rx0 = std::max(0, x0 - margin), rx1 = std::min(rs.width, x1 + margin);
+    if (own_pixel_only) {
+      // a pixel only receives its own samples: pixel by pixel, samples in index order
+      for (int sy = ry0; sy < ry1 && !stopped_now(); ++sy)
+        for (int sx = rx0; sx < rx1; ++sx)
+          for (int s = s_begin; s < s_end; ++s) trace(sx, sy, s, true);
+    } else {
+      for (int s = s_begin; s < s_end && !stopped_now(); ++s) {
+        for (int sy = ry0; sy < ry1; ++sy) {
+          for (int sx = rx0; sx < rx1; ++sx) trace(sx, sy, s, sx >= x0 && sx < x1 && sy >= y0 && sy < y1);
         }
       }
     }
@@ -174,24 +214,34 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
 
   const int threads = options.threads > 0 ? options.threads : tbb::task_arena::automatic;
   tbb::task_arena arena(threads);
-  const int pass = options.pass_spp > 0 ? options.pass_spp : std::max(1, (rs.spp + 7) / 8);
   int spp_done = 0;
   if (options.resume_film && options.resume_spp > 0) {
-    out.film = *options.resume_film;
-    spp_done = options.resume_spp;
+    film = *options.resume_film;
+    spp_done = std::min(options.resume_spp, rs.spp);
   }
-  // passes always start at multiples of `pass` (a resumed film ends on a pass boundary)
+  Film kept;  // the film before the current pass (when it holds samples), restored if the pass is abandoned
+  int pass = 1;
   while (spp_done < rs.spp) {
     if (options.stop && options.stop->load() >= 1) break;
+    const int size = options.pass_spp > 0 ? options.pass_spp : pass;
     s_begin = spp_done;
-    s_end = std::min(rs.spp, (spp_done / pass + 1) * pass);
-    pass_film = Film(out.film.width(), out.film.height(), options.track_variance);
+    s_end = int(std::min<int64_t>(rs.spp, int64_t(spp_done) + size));
+    if (options.stop && spp_done > 0) kept = film;
     tiles_done = 0;
+    const auto pass_start = Clock::now();
     arena.execute([&] { tbb::parallel_for(0, tile_count, render_tile); });
-    if (options.stop && options.stop->load() >= 2) break;  // the unfinished pass is dropped
-    out.film.add_film(pass_film);
+    if (stopped_now()) {
+      // the unfinished pass is dropped
+      film = spp_done > 0 ? std::move(kept) : Film(film.width(), film.height(), options.track_variance, options.aovs);
+      break;
+    }
     spp_done = s_end;
-    if (options.on_pass) options.on_pass(out.film, spp_done);
+    ++out.passes;
+    // the next pass: twice this one, but no longer than about pass_seconds at this one's pace
+    const double seconds = std::max(1e-6, std::chrono::duration<double>(Clock::now() - pass_start).count());
+    const double fits = double(s_end - s_begin) * options.pass_seconds / seconds;
+    pass = int(std::clamp(std::min(2.0 * (s_end - s_begin), fits), 1.0, double(1 << 20)));
+    if (options.on_pass) options.on_pass(film, spp_done);
   }
   out.spp_done = spp_done;
   out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -199,7 +249,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
     out.counts += s.counts;
     if (s.recorder) out.rays.push_back(std::move(*s.recorder));
   }
-  if (options.progress) options.progress(1.0);
+  if (options.progress) options.progress(double(spp_done) / rs.spp);
   return out;
 }
 

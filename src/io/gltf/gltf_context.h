@@ -8,6 +8,7 @@
 #include <tiny_gltf.h>
 
 #include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +35,14 @@ struct Context {
   std::vector<int> parents;                               // by node: its parent, -1 for roots
   std::map<int, std::vector<DMat4>> world_poses;          // by node: world transform at each sample time
 };
+
+/// The glTF extensions lancer reads (others are ignored with a warning).
+extern const std::set<std::string> supported_extensions;
+
+/// Loads a .gltf/.glb file (or, with bytes, a document in memory) with tinygltf and checks its
+/// required extensions; throws SceneError naming the file.
+tinygltf::Model read_model(const std::string& path, const GltfOptions& options, const std::string* bytes = nullptr,
+                           const std::string& base_dir = "");
 
 /// World transforms of a node at every sample time; the first is the shutter-open pose.
 using Poses = std::vector<DMat4>;
