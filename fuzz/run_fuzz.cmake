@@ -3,6 +3,8 @@
 file(MAKE_DIRECTORY ${CORPUS})
 # leaks inside OpenImageIO's, TBB's and Embree's process-lifetime state are not lancer's
 get_filename_component(here ${CMAKE_CURRENT_LIST_FILE} DIRECTORY)
+# intercept_tls_get_addr=0: see tests/sanitize/lsan.supp (LeakSanitizer's tracer crash on dynamic TLS)
+set(ENV{ASAN_OPTIONS} "intercept_tls_get_addr=0")
 set(ENV{LSAN_OPTIONS} "suppressions=${here}/../tests/sanitize/lsan.supp:print_suppressions=0")
 file(GLOB seeds ${SEEDS}/*)
 file(COPY ${seeds} DESTINATION ${CORPUS})
