@@ -115,6 +115,10 @@ void add_integrator_options(CLI::App* cmd, RenderArgs& a) {
                   "(render.max_depth=4, materials.glass.ior=1.33, shapes[0].radius=2); repeatable");
   cmd->add_flag("--no-default-lights", a.no_default_lights,
                 "glTF: do not light files without KHR_lights_punctual lights by the built-in studio environment");
+  cmd->add_option("--lumens-per-watt", a.gltf.lumens_per_watt,
+                  "glTF: divides KHR_lights_punctual candela and lux into W/sr and W/m^2 (default 683, what Blender "
+                  "exports; 1 reads the file's numbers as W/sr, as glTF viewers and Blender's Unitless mode do)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--ignore-required-extensions", a.gltf.ignore_required_extensions,
                 "glTF: render files whose extensionsRequired lists unsupported extensions (with a warning each)");
 }

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace lancer {
 namespace {
 
@@ -162,6 +164,33 @@ TEST(CliHabits, InfoListsCamerasScenesAndExtensions) {
   r = run_lancer("info");
   EXPECT_TRUE(has(r, "cameras:    1 (native scene)")) << r.output;
   EXPECT_TRUE(has(r, "scenes:     1")) << r.output;
+}
+
+// Closed form: a point light of 4 (in the file's units) 2 above a Lambert quad of albedo 0.5 gives,
+// at the foot of the light, L = 0.5 / pi x I / 2^2 with I = 4 / lumens-per-watt W/sr.
+TEST(CliHabits, LumensPerWattReadsGltfLightsAsTheViewersDo) {
+  const std::string dir = test::temp_dir("lumens");
+  test::GltfFixture f;
+  f.j["materials"].push_back({{"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 0.5, 0.5, 1}}, {"metallicFactor", 0.0}}},
+                              {"extensions", {{"KHR_materials_specular", {{"specularFactor", 0.0}}}}}});
+  f.root({{"mesh", f.quad_mesh({}, 0)}});
+  f.j["cameras"].push_back({{"type", "perspective"}, {"perspective", {{"yfov", 0.6}, {"znear", 0.1}}}});
+  f.root({{"camera", 0}, {"translation", {0, 0, 3}}});
+  f.j["extensions"]["KHR_lights_punctual"]["lights"].push_back({{"type", "point"}, {"intensity", 4.0}});
+  f.root({{"translation", {0, 0, 2}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  test::write_file(dir + "/lamp.gltf", f.text());
+  const std::string base = "render " + dir + "/lamp.gltf --width 33 --height 33 --spp 4 --progress none ";
+  const auto centre = [&](const std::string& extra, const std::string& name) {
+    const auto r = run_lancer(base + extra + " -o " + dir + "/" + name);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const Image img = read_image(dir + "/" + name);
+    return img.at(16, 16, 0);
+  };
+  EXPECT_NEAR(centre("--lumens-per-watt 1", "one.exr"), 0.5 / M_PI * 4.0 / 4.0, 1e-3);
+  EXPECT_NEAR(centre("", "default.exr"), 0.5 / M_PI * 4.0 / 683.0 / 4.0, 1e-5);
+  const auto bad = run_lancer(base + "--lumens-per-watt 0 -o " + dir + "/bad.exr");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(has(bad, "--lumens-per-watt")) << bad.output;
 }
 
 }  // namespace
