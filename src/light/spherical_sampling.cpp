@@ -26,17 +26,24 @@ SphericalRectangle::SphericalRectangle(const Vec3& s, const Vec3& ex, const Vec3
   y0sq = y0 * y0;
   y1sq = y1 * y1;
   // the inner normals of the four great-circle edges, in closed form for an axis-aligned
-  // rectangle (Urena et al. 2013, section 3.1)
-  const Vec3 n0 = Vec3(0.0f, z0, -y0) / std::sqrt(z0sq + y0sq);
-  const Vec3 n1 = Vec3(-z0, 0.0f, x1) / std::sqrt(z0sq + x1 * x1);
-  const Vec3 n2 = Vec3(0.0f, -z0, y1) / std::sqrt(z0sq + y1sq);
-  const Vec3 n3 = Vec3(z0, 0.0f, -x0) / std::sqrt(z0sq + x0 * x0);
-  // the angle between -ni and nj by atan2 of |cross| and dot: acos of a dot near +-1 (a point
-  // close to the light's plane) keeps only half the digits
-  auto angle = [](const Vec3& a, const Vec3& b) { return std::atan2(glm::length(glm::cross(a, b)), -glm::dot(a, b)); };
-  const float g0 = angle(n0, n1), g1 = angle(n1, n2), g2 = angle(n2, n3), g3 = angle(n3, n0);
-  b0 = n0.z;
-  b1 = n2.z;
+  // rectangle (Urena et al. 2013, section 3.1): n0, n2 lie in the yz plane, n1, n3 in the xz plane
+  const float l0 = std::sqrt(z0sq + y0sq), l1 = std::sqrt(z0sq + x1 * x1), l2 = std::sqrt(z0sq + y1sq),
+              l3 = std::sqrt(z0sq + x0 * x0);
+  const float n0y = z0 / l0, n0z = -y0 / l0, n1x = -z0 / l1, n1z = x1 / l1;
+  const float n2y = -z0 / l2, n2z = y1 / l2, n3x = z0 / l3, n3z = -x0 / l3;
+  // the angle between -a and b, a = (0, ay, az) and b = (bx, 0, bz) or the other way round, by
+  // atan2 of |cross| and dot (acos of a dot near +-1, a point close to the light's plane, keeps
+  // only half the digits). The terms glm::cross and glm::dot would form with the zero components
+  // are +-0 and are left out: the sums, and so the angles, are bit for bit those of the full
+  // vectors' (a zero's sign is lost only in a term that is squared, or in a dot of 0 where |cross| is 1)
+  auto angle = [](float ay, float az, float bx, float bz) {
+    const float cx = ay * bz, cy = az * bx, cz = bx * ay;
+    return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), -(az * bz));
+  };
+  const float g0 = angle(n0y, n0z, n1x, n1z), g1 = angle(n2y, n2z, n1x, n1z), g2 = angle(n2y, n2z, n3x, n3z),
+              g3 = angle(n0y, n0z, n3x, n3z);
+  b0 = n0z;
+  b1 = n2z;
   b0sq = b0 * b0;
   k = 2.0f * pi - g2 - g3;
   solid_angle = std::max(0.0f, g0 + g1 - k);
