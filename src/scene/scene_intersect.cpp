@@ -5,6 +5,7 @@
 #include "scene/compiled_scene.h"
 
 #include <algorithm>
+#include <optional>
 
 namespace lancer {
 namespace {
@@ -14,13 +15,17 @@ Vec3 normalize_or(const Vec3& v, const Vec3& fallback) {
   return len2 > 0.0f && std::isfinite(len2) ? v / std::sqrt(len2) : fallback;
 }
 
-/// Vertex i of a mesh at ray time t (linear between its motion steps, as Embree).
-Vec3 vertex_at(const CompiledMesh& mesh, uint32_t i, float t) {
-  if (mesh.motion_steps.empty()) return mesh.positions[i];
+/// Vertex i of a moving mesh at ray time t (linear between its motion steps, as Embree).
+Vec3 moving_vertex(const CompiledMesh& mesh, uint32_t i, float t) {
   const float u = std::clamp(t, 0.0f, 1.0f) * float(mesh.motion_steps.size() - 1);
   const size_t k = std::min(size_t(u), mesh.motion_steps.size() - 2);
   const float f = u - float(k);
   return (1.0f - f) * mesh.motion_steps[k][i] + f * mesh.motion_steps[k + 1][i];
+}
+
+/// Vertex i of a mesh at ray time t; the static case stays inline in the hit's path.
+inline Vec3 vertex_at(const CompiledMesh& mesh, uint32_t i, float t) {
+  return mesh.motion_steps.empty() ? mesh.positions[i] : moving_vertex(mesh, i, t);
 }
 
 /// Point and error bound on a triangle from barycentrics (pbrt-v3, section 3.9.4).
@@ -118,13 +123,14 @@ bool Scene::intersect(const Ray& ray, SurfaceInteraction& si) const {
 void Scene::interaction(const Ray& ray, const RawHit& hit, SurfaceInteraction& si) const {
   const CompiledObject& object = m_compiled->objects[hit.object];
   const Placement* place = &object.placement;
-  Placement at_time;
+  std::optional<Placement> at_time;  // constructed only for a moving instance (most hits are not)
   if (!object.motion.empty()) {
     // a moving instance: its transform at this ray's time
-    at_time.render_from_object = motion_transform(object.motion, ray.time);
-    at_time.object_from_render = glm::inverse(at_time.render_from_object);
-    at_time.normal_from_object = glm::transpose(glm::inverse(Mat3(at_time.render_from_object)));
-    place = &at_time;
+    at_time.emplace();
+    at_time->render_from_object = motion_transform(object.motion, ray.time);
+    at_time->object_from_render = glm::inverse(at_time->render_from_object);
+    at_time->normal_from_object = glm::transpose(glm::inverse(Mat3(at_time->render_from_object)));
+    place = &*at_time;
   }
   si.time = ray.time;
   si.t = hit.t;
