@@ -5,6 +5,7 @@
 #include "lancer/core/hash.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 
@@ -13,12 +14,7 @@ namespace {
 
 /// A hash-based permutation of [0, l) selected by p (Kensler 2013, listing 3).
 uint32_t permute(uint32_t i, uint32_t l, uint32_t p) {
-  uint32_t w = l - 1;
-  w |= w >> 1;
-  w |= w >> 2;
-  w |= w >> 4;
-  w |= w >> 8;
-  w |= w >> 16;
+  const uint32_t w = std::bit_ceil(l) - 1;  // l - 1 with every bit below its highest set
   do {
     i ^= p;
     i *= 0xe170893dU;
