@@ -6,13 +6,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string_view>
-#include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace lancer {
 namespace {
@@ -43,12 +45,31 @@ struct Cursor {
 
 struct VertexKey {
   long p, t, n;
-  bool operator==(const VertexKey&) const = default;
 };
-struct VertexKeyHash {
-  size_t operator()(const VertexKey& k) const {
-    return std::hash<long>()(k.p) ^ (std::hash<long>()(k.t) * 31) ^ (std::hash<long>()(k.n) * 131);
+
+/// The mesh vertex of each distinct (position, uv, normal) triple, numbered in order of first use.
+/// Keyed by the position index: a table indexed by it holds the first vertex made from that position
+/// and each vertex links to the next one sharing it (usually none), so a lookup is an array read,
+/// not a hash-map node.
+class VertexTable {
+ public:
+  static constexpr uint32_t kNone = ~uint32_t(0);
+  /// (vertex id, whether it was just made) for k; a new vertex gets id `next_id`.
+  std::pair<uint32_t, bool> find_or_add(const VertexKey& k, uint32_t next_id) {
+    if (size_t(k.p) >= m_head.size()) m_head.resize(std::max(size_t(k.p) + 1, m_head.size() * 2), kNone);
+    for (uint32_t v = m_head[size_t(k.p)]; v != kNone; v = m_next[v]) {
+      if (m_tn[v].first == k.t && m_tn[v].second == k.n) return {v, false};
+    }
+    m_tn.emplace_back(k.t, k.n);
+    m_next.push_back(m_head[size_t(k.p)]);
+    m_head[size_t(k.p)] = next_id;
+    return {next_id, true};
   }
+
+ private:
+  std::vector<uint32_t> m_head;                  // per position index: a vertex made from it, or kNone
+  std::vector<uint32_t> m_next;                  // per vertex: the next vertex with the same position
+  std::vector<std::pair<long, long>> m_tn;       // per vertex: its (uv, normal) indices
 };
 
 }  // namespace
@@ -57,9 +78,10 @@ TriangleMesh parse_obj(const std::string& text, const std::string& file) {
   std::vector<Vec3> positions, normals;
   std::vector<Vec2> uvs;
   TriangleMesh mesh;
-  std::unordered_map<VertexKey, uint32_t, VertexKeyHash> remap;
+  VertexTable remap;
   bool any_uv = false, any_normal = false;
   std::vector<VertexKey> face;
+  std::vector<uint32_t> ids;
 
   size_t line_no = 0, pos = 0;
   auto fail = [&](const std::string& what) -> void {
@@ -118,9 +140,9 @@ TriangleMesh parse_obj(const std::string& text, const std::string& file) {
         face.push_back(k);
       }
       if (face.size() < 3) fail("a face needs at least 3 vertices");
-      std::vector<uint32_t> ids;
+      ids.clear();
       for (const VertexKey& k : face) {
-        auto [it, inserted] = remap.try_emplace(k, uint32_t(mesh.positions.size()));
+        const auto [id, inserted] = remap.find_or_add(k, uint32_t(mesh.positions.size()));
         if (inserted) {
           mesh.positions.push_back(positions[size_t(k.p)]);
           mesh.uvs.push_back(k.t >= 0 ? uvs[size_t(k.t)] : Vec2(0.0f));
@@ -128,7 +150,7 @@ TriangleMesh parse_obj(const std::string& text, const std::string& file) {
           any_uv |= k.t >= 0;
           any_normal |= k.n >= 0;
         }
-        ids.push_back(it->second);
+        ids.push_back(id);
       }
       for (size_t i = 1; i + 1 < ids.size(); ++i) mesh.indices.insert(mesh.indices.end(), {ids[0], ids[i], ids[i + 1]});
     } else if (tag == "o" || tag == "g" || tag == "s" || tag == "usemtl" || tag == "mtllib" || tag == "l" || tag == "p") {
@@ -151,9 +173,19 @@ TriangleMesh read_obj(const std::string& path) {
   if (!ec && bytes > (uint64_t(8) << 30)) {
     throw SceneError(fmt::format("{}: {:.1f} GiB OBJ file is over the 8 GiB limit", path, double(bytes) / (1 << 30)));
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  TriangleMesh mesh = parse_obj(ss.str(), path);
+  // one read into a string of the file's size (a stringstream copies the text twice)
+  std::string text;
+  if (!ec) {
+    text.resize(size_t(bytes));
+    in.read(text.data(), std::streamsize(bytes));
+    text.resize(size_t(in.gcount()));
+  }
+  if (ec || in.bad()) {
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  }
+  TriangleMesh mesh = parse_obj(text, path);
   mesh.name = path;
   return mesh;
 }
