@@ -102,6 +102,7 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
   if (native) check_native_scene_choices(a, a.scene);
   const auto t0 = std::chrono::steady_clock::now();
   Scene scene = a.scene.empty() ? default_scene(a.sets) : load_scene(a.scene, gltf, a.sets);
+  const auto t_read = std::chrono::steady_clock::now();
   apply_render_overrides(scene, a, shutter, frame_time);
   const RenderSettings& rs = scene.render;
   RenderOptions options = render_options_for(rs);
@@ -118,8 +119,16 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
   AccelOptions accel;
   accel.threads = a.threads;
   accel.robust = a.robust;
+  const auto t_commit = std::chrono::steady_clock::now();
   scene.commit(accel);
-  const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto t_done = std::chrono::steady_clock::now();
+  const double load_seconds = std::chrono::duration<double>(t_done - t0).count();
+  if (verbose) {
+    const auto secs = [](auto from, auto to) { return std::chrono::duration<double>(to - from).count(); };
+    fmt::print(stderr, "load: read {:.3f} s (scene file, meshes, images), checks {:.3f} s, commit {:.3f} s "
+               "(of which Embree builds {:.3f} s)\n", secs(t0, t_read), secs(t_read, t_commit), secs(t_commit, t_done),
+               scene.accel().build_seconds());
+  }
 
   options.threads = a.threads;
   options.tile_size = a.tile_size;
