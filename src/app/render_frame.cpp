@@ -18,7 +18,6 @@
 #include "lancer/render/renderer.h"
 
 #include <fmt/format.h>
-#include <tbb/task_arena.h>
 
 #include <chrono>
 #include <cstdio>
@@ -102,9 +101,7 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
   const bool native = is_native(a.scene);
   if (native) check_native_scene_choices(a, a.scene);
   const auto t0 = std::chrono::steady_clock::now();
-  // loading runs parallel parts (OBJ parsing) on --threads threads too
-  tbb::task_arena load_arena(a.threads > 0 ? a.threads : tbb::task_arena::automatic);
-  Scene scene = load_arena.execute([&] { return a.scene.empty() ? default_scene(a.sets) : load_scene(a.scene, gltf, a.sets); });
+  Scene scene = a.scene.empty() ? default_scene(a.sets) : load_scene(a.scene, gltf, a.sets);
   const auto t_read = std::chrono::steady_clock::now();
   apply_render_overrides(scene, a, shutter, frame_time);
   const RenderSettings& rs = scene.render;

@@ -49,8 +49,8 @@ TEST(ObjReader, ErrorsNameFileAndLine) {
 }
 
 // A strip of n quads written as v / vt / vn / f groups, each face using relative (negative) indices to
-// the lines just above it: files over 1 MiB are parsed in pieces, and an index must reach back
-// across a piece's start. Checked against the closed form of the strip (not against lancer).
+// the lines just above it: a file of a few MB whose relative indices and vertex table must hold over
+// its whole length. Checked against the closed form of the strip (not against lancer).
 std::string strip_obj(int n) {
   std::string s;
   for (int i = 0; i < n; ++i) {
@@ -61,7 +61,7 @@ std::string strip_obj(int n) {
   return s;
 }
 
-TEST(ObjReader, PiecesResolveRelativeIndicesAcrossTheirBoundaries) {
+TEST(ObjReader, RelativeIndicesResolveThroughALargeFile) {
   const int n = 40000;  // about 2.9 MB of text
   const std::string text = strip_obj(n);
   ASSERT_GT(text.size(), size_t(2) << 20);
@@ -79,16 +79,16 @@ TEST(ObjReader, PiecesResolveRelativeIndicesAcrossTheirBoundaries) {
   }
 }
 
-TEST(ObjReader, ErrorsInLaterPiecesNameTheirLineAndTheFirstErrorWins) {
+TEST(ObjReader, ErrorsLateInALargeFileNameTheirLineAndTheFirstErrorWins) {
   const int n = 40000;  // 4 lines per quad group + 2 + 1 = 7 lines each
   const std::string good = strip_obj(n);
   const size_t lines = size_t(7 * n);
   EXPECT_EQ(error_of(good + "bogus\n"), "bad.obj:" + std::to_string(lines + 1) + ": unknown statement 'bogus'");
-  // an index error near the end of the first piece comes before a syntax error in the last piece
+  // an index error early in the file comes before a syntax error at its end
   std::string text = strip_obj(n / 4) + "f 1 2 999999999\n" + strip_obj(n) + "v 1 2\n";
   EXPECT_EQ(error_of(text), "bad.obj:" + std::to_string(7 * (n / 4) + 1) + ": position index 999999999 is out of range (have " +
                                 std::to_string(4 * (n / 4)) + ")");
-  // and a syntax error in the first piece comes before an index error in a later one
+  // and a syntax error early in the file comes before an index error later
   text = strip_obj(n / 4) + "v 1 2\n" + strip_obj(n) + "f 0 1 2\n";
   EXPECT_EQ(error_of(text), "bad.obj:" + std::to_string(7 * (n / 4) + 1) + ": expected 3 numbers after 'v'");
 }
