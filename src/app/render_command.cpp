@@ -94,15 +94,15 @@ void add_integrator_options(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--ray-epsilon", a.ray_epsilon,
                   "Fixed ray-origin offset in scene units (default 0: offsets from floating-point error bounds)")
       ->check(non_negative);
-  cmd->add_option("--sampler", a.sampler, "Sampler: regular, stratified (default), independent or sobol")
-      ->check(CLI::IsMember({"regular", "stratified", "independent", "sobol"}));
+  cmd->add_option("--sampler", a.sampler, "Sampler: regular, stratified (default), independent, sobol or zsobol")
+      ->check(CLI::IsMember({"regular", "stratified", "independent", "sobol", "zsobol"}));
   cmd->add_option("--filter", a.filter, "Pixel filter: box (default), tent, gaussian or mitchell")
       ->check(CLI::IsMember({"box", "tent", "gaussian", "mitchell"}));
   cmd->add_option("--filter-radius", a.filter_radius, "Filter radius in pixels (default: 0.5, 1, 1.5, 2 by filter)")
       ->check(CLI::Range(0.5f, 8.0f));
   cmd->add_option("--light-samples", a.light_samples, "Shadow rays per area light per shading point (default 1)")
       ->check(CLI::Range(0, 4096));
-  cmd->add_option("--light-sampling", a.light_sampling, "Area-light sampling: solid-angle (default) or area");
+  cmd->add_option("--light-sampling", a.light_sampling, "Area-light sampling: solid-angle (default), area or auto (solid angle where the light looks large)");
   cmd->add_option("--glossy-samples", a.glossy_samples, "Lobe rays at the first glossy hit of a path (default 4)")
       ->check(CLI::Range(1, 4096));
   cmd->add_flag("--no-terminator-fix", a.no_terminator_fix,

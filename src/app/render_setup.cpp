@@ -114,7 +114,7 @@ void apply_render_overrides(Scene& scene, const RenderArgs& a, const std::vector
   if (a.light_samples) rs.light_samples = *a.light_samples;
   if (a.glossy_samples) rs.glossy_samples = *a.glossy_samples;
   if (a.light_sampling && !parse_light_sampling(*a.light_sampling, rs.light_sampling)) {
-    throw UsageError(fmt::format("--light-sampling: unknown strategy \"{}\" (expected area or solid-angle)", *a.light_sampling));
+    throw UsageError(fmt::format("--light-sampling: unknown strategy \"{}\" (expected area, solid-angle or auto)", *a.light_sampling));
   }
 }
 

@@ -77,7 +77,7 @@ struct Parser {
     s.background = r.get_color("background", s.background);
     s.sampler = r.get_string("sampler", s.sampler);
     SamplerKind sk;
-    if (!parse_sampler_kind(s.sampler, sk)) r.fail("sampler", fmt::format("unknown sampler \"{}\" (expected regular, stratified, independent or sobol)", s.sampler));
+    if (!parse_sampler_kind(s.sampler, sk)) r.fail("sampler", fmt::format("unknown sampler \"{}\" (expected regular, stratified, independent, sobol or zsobol)", s.sampler));
     if (r.has("filter")) {
       JsonObject f = r.object("filter");
       s.filter = f.get_string("type");
@@ -98,7 +98,7 @@ struct Parser {
     }
     if (r.has("light_sampling")) {
       const std::string ls = r.get_string("light_sampling");
-      if (!parse_light_sampling(ls, s.light_sampling)) r.fail("light_sampling", fmt::format("unknown strategy \"{}\" (expected area or solid-angle)", ls));
+      if (!parse_light_sampling(ls, s.light_sampling)) r.fail("light_sampling", fmt::format("unknown strategy \"{}\" (expected area, solid-angle or auto)", ls));
     }
     r.check_unused({"width", "height", "spp", "max_depth", "seed", "background", "sampler", "filter", "light_samples", "light_sampling", "glossy_samples", "shutter"});
   }

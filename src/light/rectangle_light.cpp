@@ -2,6 +2,7 @@
 #include "lancer/light/rectangle_light.h"
 
 #include "lancer/core/float_bits.h"
+#include "lancer/light/auto_light_sampling.h"
 #include "lancer/light/spherical_sampling.h"
 #include "light/area_sampling.h"
 
@@ -23,6 +24,7 @@ Vec2 rectangle_uv(const RectangleLight& l, const Vec2& ab) {
 LightSample sample(const RectangleLight& l, const std::vector<Texture>& textures, const Vec3& x, const Vec2& u,
                    LightSampling strategy) {
   LightSample s;
+  strategy = strategy_at(l, x, strategy);
   const bool facing = glm::dot(x - l.corner, l.normal) > 0.0f;
   if (!facing && !l.emission.two_sided) return s;
   Vec2 ab = u;
@@ -46,7 +48,7 @@ LightSample sample(const RectangleLight& l, const std::vector<Texture>& textures
 float pdf(const RectangleLight& l, const Vec3& x, const LightHit& y, LightSampling strategy) {
   const float g = area_to_solid_angle(x, y.p, y.n, l.emission.two_sided);
   if (!(g > 0.0f)) return 0.0f;
-  if (strategy == LightSampling::SolidAngle) {
+  if (strategy_at(l, x, strategy) == LightSampling::SolidAngle) {
     const SphericalRectangle sr(l.corner, l.edge_u, l.edge_v, x);
     if (sr.solid_angle > min_spherical_solid_angle) return 1.0f / sr.solid_angle;
   }

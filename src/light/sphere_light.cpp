@@ -30,7 +30,7 @@ void prepare(SphereLight& l) { l.area = 4.0f * pi * l.radius * l.radius; }
 
 LightSample sample(const SphereLight& l, const std::vector<Texture>& textures, const Vec3& x, const Vec2& u, LightSampling strategy) {
   LightSample s;
-  const float one_minus_cos = strategy == LightSampling::SolidAngle ? sphere_cone_one_minus_cos(l.center, l.radius, x) : 0.0f;
+  const float one_minus_cos = strategy != LightSampling::Area ? sphere_cone_one_minus_cos(l.center, l.radius, x) : 0.0f;
   if (one_minus_cos > 0.0f) {
     const Vec3 axis = glm::normalize(l.center - x);
     Vec3 t, b;
@@ -60,7 +60,7 @@ LightSample sample(const SphereLight& l, const std::vector<Texture>& textures, c
 float pdf(const SphereLight& l, const Vec3& x, const LightHit& y, LightSampling strategy) {
   const float g = area_to_solid_angle(x, y.p, y.n, l.emission.two_sided);
   if (!(g > 0.0f)) return 0.0f;
-  const float omc = strategy == LightSampling::SolidAngle ? sphere_cone_one_minus_cos(l.center, l.radius, x) : 0.0f;
+  const float omc = strategy != LightSampling::Area ? sphere_cone_one_minus_cos(l.center, l.radius, x) : 0.0f;
   return omc > 0.0f ? 1.0f / (2.0f * pi * omc) : g / l.area;
 }
 

@@ -2,6 +2,7 @@
 #include "lancer/light/triangle_mesh_light.h"
 
 #include "lancer/core/float_bits.h"
+#include "lancer/light/auto_light_sampling.h"
 #include "lancer/light/spherical_sampling.h"
 #include "light/area_sampling.h"
 
@@ -30,7 +31,7 @@ LightSample sample(const TriangleMeshLight& l, const std::vector<Texture>& textu
   const float pick = t.area / l.area;
   if (glm::dot(x - t.p0, t.n) <= 0.0f && !l.emission.two_sided) return s;
   float b1, b2, solid_angle = 0.0f;
-  if (strategy == LightSampling::SolidAngle) solid_angle = spherical_triangle_solid_angle(t.p0, t.p1, t.p2, x);
+  if (strategy_at(t, x, strategy) == LightSampling::SolidAngle) solid_angle = spherical_triangle_solid_angle(t.p0, t.p1, t.p2, x);
   if (use_spherical_triangle(t.p0, t.p1, t.p2, x, solid_angle)) {
     // the direction, then where it meets the triangle's plane, as barycentrics
     const Vec3 w = sample_spherical_triangle(t.p0, t.p1, t.p2, x, u.x, u.y);
@@ -64,7 +65,7 @@ float pdf(const TriangleMeshLight& l, const Vec3& x, const LightHit& y, LightSam
   const float g = area_to_solid_angle(x, y.p, y.n, l.emission.two_sided);
   if (!(g > 0.0f)) return 0.0f;
   const float pick = t.area / l.area;
-  if (strategy == LightSampling::SolidAngle) {
+  if (strategy_at(t, x, strategy) == LightSampling::SolidAngle) {
     const float omega = spherical_triangle_solid_angle(t.p0, t.p1, t.p2, x);
     if (use_spherical_triangle(t.p0, t.p1, t.p2, x, omega)) return pick / omega;
   }

@@ -1,8 +1,10 @@
 // Samplers: regular grids, correlated multi-jittered strata (Kensler, "Correlated Multi-Jittered
-// Sampling", Pixar technical memo 13-01, 2013), independent hashing, and Owen-scrambled Sobol.
+// Sampling", Pixar technical memo 13-01, 2013), independent hashing, Owen-scrambled Sobol, and
+// ZSobol (Owen-scrambled Sobol over Morton-ordered pixels, render/zsobol.h).
 #include "lancer/render/sampler.h"
 
 #include "lancer/core/hash.h"
+#include "lancer/render/zsobol.h"
 
 #include <algorithm>
 #include <cmath>
@@ -138,14 +140,31 @@ constexpr float to_unit(uint32_t x) { return float(x >> 8) * 0x1p-24f; }
 Vec2 sobol_owen_2d(uint32_t index, uint32_t seed) {
   // nested_uniform_scramble(x, s) = reverse(LK(reverse(x), s)); the reversals that cancel are left out:
   // x = scramble(reverse(index)), y = scramble(sobol_dimension_1(index)) for the shuffled index
-  index = nested_uniform_scramble(index, seed);
-  const uint32_t x = reverse_bits(laine_karras_permutation(index, hash_combine(seed, 0)));
-  const uint32_t y = reverse_bits(laine_karras_permutation(sobol_dimension_1_reversed(index), hash_combine(seed, 1)));
+  return sobol_scrambled_2d(nested_uniform_scramble(index, seed), hash_combine(seed, 0), hash_combine(seed, 1));
+}
+
+Vec2 sobol_scrambled_2d(uint32_t index, uint32_t seed_x, uint32_t seed_y) {
+  const uint32_t x = reverse_bits(laine_karras_permutation(index, seed_x));
+  const uint32_t y = reverse_bits(laine_karras_permutation(sobol_dimension_1_reversed(index), seed_y));
   return Vec2(to_unit(x), to_unit(y));
 }
 
+float sobol_scrambled_1d(uint32_t index, uint32_t seed) { return to_unit(reverse_bits(laine_karras_permutation(index, seed))); }
+
+namespace {
+
+/// The smallest k with 2^k >= n.
+uint32_t ceil_log2(uint32_t n) {
+  uint32_t k = 0;
+  while ((uint64_t(1) << k) < n) ++k;
+  return k;
+}
+
+}  // namespace
+
 void Sampler::start(int px, int py, int sample_index) {
   m_pixel_hash = hash_combine(hash_combine(hash_u32(m_seed), uint32_t(px)), uint32_t(py));
+  m_morton = morton_2d(uint32_t(px), uint32_t(py));
   m_sample = uint32_t(sample_index);
   m_dimension = first_free_dimension;
 }
@@ -158,6 +177,11 @@ float Sampler::get_1d_at(uint32_t dimension, uint32_t sub, uint32_t count) const
     case SamplerKind::Stratified:
       return std::min((float(permute(i, n, pattern * 0x51633e2dU)) + rand_float(i, pattern)) / float(n), 0x1.fffffep-1f);
     case SamplerKind::Sobol: return to_unit(nested_uniform_scramble(reverse_bits(nested_uniform_scramble(i, pattern)), pattern ^ 0x9e3779b9U));
+    case SamplerKind::ZSobol: {
+      // one scramble per dimension for all pixels; the pixels differ by their block of indices
+      const uint32_t key = hash_combine(hash_u32(m_seed), 2 * dimension + 1);
+      return sobol_scrambled_1d(zsobol_index(m_morton, i, ceil_log2(n), key), hash_combine(key, 0));
+    }
     default: return unit_float(hash_combine(pattern, i));
   }
 }
@@ -180,6 +204,10 @@ Vec2 Sampler::get_2d_at(uint32_t dimension, uint32_t sub, uint32_t count) const 
     }
     case SamplerKind::Stratified: return cmj_2d(i, n, pattern);
     case SamplerKind::Sobol: return sobol_owen_2d(i, pattern);
+    case SamplerKind::ZSobol: {
+      const uint32_t key = hash_combine(hash_u32(m_seed), 2 * dimension);
+      return sobol_scrambled_2d(zsobol_index(m_morton, i, ceil_log2(n), key), hash_combine(key, 0), hash_combine(key, 1));
+    }
     default:
       return Vec2(unit_float(hash_combine(pattern, i)), unit_float(hash_combine(pattern ^ 0x5bd1e995U, i)));
   }

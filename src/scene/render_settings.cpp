@@ -8,6 +8,7 @@ bool parse_sampler_kind(const std::string& name, SamplerKind& kind) {
   else if (name == "stratified") kind = SamplerKind::Stratified;
   else if (name == "independent") kind = SamplerKind::Independent;
   else if (name == "sobol") kind = SamplerKind::Sobol;
+  else if (name == "zsobol") kind = SamplerKind::ZSobol;
   else return false;
   return true;
 }
@@ -17,6 +18,7 @@ const char* sampler_name(SamplerKind kind) {
     case SamplerKind::Regular: return "regular";
     case SamplerKind::Independent: return "independent";
     case SamplerKind::Sobol: return "sobol";
+    case SamplerKind::ZSobol: return "zsobol";
     default: return "stratified";
   }
 }

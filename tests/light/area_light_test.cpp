@@ -1,7 +1,9 @@
 // Area-light sampling against references lancer does not compute: numerical quadrature of the
 // irradiance over rectangles and triangles, pi L sin^2(alpha) cos(theta) for spheres; both
-// strategies unbiased, and solid-angle sampling has lower error for near, large lights.
+// strategies (and auto, which picks one per shading point) unbiased, and solid-angle sampling has
+// lower error for near, large lights.
 #include "lancer/core/hash.h"
+#include "lancer/light/auto_light_sampling.h"
 #include "lancer/light/light.h"
 #include "lancer/render/sampler.h"
 #include "support/irradiance.h"
@@ -156,7 +158,7 @@ TEST(AreaLight, BothStrategiesUnbiasedAndSolidAngleBetterForNearLights) {
   const double exact = test::polygon_irradiance_quadrature(poly, down, DVec3(p.x), DVec3(p.n), 1.0);
   std::printf("relative RMSE of E, near large rectangle (2 x 2 at height 0.4), 2000 trials\n");
   std::printf("  sampler      strategy       1 sample   4 samples  16 samples  64 samples\n");
-  for (SamplerKind kind : {SamplerKind::Independent, SamplerKind::Stratified, SamplerKind::Regular, SamplerKind::Sobol}) {
+  for (SamplerKind kind : {SamplerKind::Independent, SamplerKind::Stratified, SamplerKind::Regular, SamplerKind::Sobol, SamplerKind::ZSobol}) {
     for (LightSampling s : {LightSampling::Area, LightSampling::SolidAngle}) {
       std::printf("  %-12s %-12s", sampler_name(kind), light_sampling_name(s));
       for (uint32_t n : {1u, 4u, 16u, 64u}) {
@@ -173,6 +175,44 @@ TEST(AreaLight, BothStrategiesUnbiasedAndSolidAngleBetterForNearLights) {
         }
       }
       std::printf("\n");
+    }
+  }
+}
+
+TEST(AreaLight, AutoStrategyIsUnbiasedAndChoosesByHowMuchTheJacobianVaries) {
+  // auto picks per shading point, from its position only: the estimate at each point is that of
+  // one unbiased strategy, so it must match the polygon quadrature like both of them
+  const RenderLight rect = rectangle(corner, eu, ev, 3.0f);
+  const Vec3 a(-0.6f, 1.0f, -0.4f), b(0.5f, 1.0f, -0.5f), c(0.0f, 1.0f, 0.7f);
+  const RenderLight tri = triangles({a, b, c}, 2.0f);
+  const std::vector<DVec3> tri_poly = {DVec3(a), DVec3(b), DVec3(c)};
+  for (const Placement& p : placements) {
+    const double exact_rect = test::polygon_irradiance_quadrature(rect_polygon(), down, DVec3(p.x), DVec3(p.n), 3.0);
+    EXPECT_NEAR(estimate(rect, p.x, p.n, 1 << 16, LightSampling::Auto, 7) / exact_rect, 1.0, 0.005) << p.name;
+    const double exact_tri = test::polygon_irradiance_quadrature(tri_poly, down, DVec3(p.x), DVec3(p.n), 2.0);
+    EXPECT_NEAR(estimate(tri, p.x, p.n, 1 << 16, LightSampling::Auto, 11) / exact_tri, 1.0, 0.005) << p.name;
+  }
+  // from 0.1 below the 1 x 1 light its Jacobian h / d^3 varies by (0.72 / 0.1)^3, from 20 away by
+  // less than 1.01: solid angle there, area here
+  const RectangleLight& r = std::get<RectangleLight>(rect);
+  EXPECT_EQ(strategy_at(r, placements[0].x, LightSampling::Auto), LightSampling::SolidAngle);
+  EXPECT_EQ(strategy_at(r, placements[1].x, LightSampling::Auto), LightSampling::Area);
+  EXPECT_EQ(strategy_at(r, placements[0].x, LightSampling::Area), LightSampling::Area);
+  const EmitterTriangle& t = std::get<TriangleMeshLight>(tri).triangles[0];
+  EXPECT_EQ(strategy_at(t, placements[0].x, LightSampling::Auto), LightSampling::SolidAngle);
+  EXPECT_EQ(strategy_at(t, placements[1].x, LightSampling::Auto), LightSampling::Area);
+  // the density of a sampled point, asked again through light_pdf (what MIS does), is the one it
+  // was sampled with: sample and pdf make the same choice at the same point
+  const std::vector<Texture> none;
+  for (const Placement& p : placements) {
+    for (const RenderLight* e : {&rect, &tri}) {
+      for (uint32_t j = 0; j < 64; ++j) {
+        const LightSample ls = sample_light(*e, none, p.x, cmj_2d(j, 64, 5), unit_float(hash_combine(5, j)), LightSampling::Auto);
+        if (!ls) continue;
+        LightHit hit{ls.p, ls.n, 0};
+        if (e == &tri) ASSERT_TRUE(std::get<TriangleMeshLight>(*e).triangles.size() == 1);
+        EXPECT_NEAR(light_pdf(*e, p.x, hit, LightSampling::Auto) / ls.pdf, 1.0, 2e-3) << p.name << " " << j;
+      }
     }
   }
 }

@@ -19,8 +19,9 @@ Scene lambert_plane(int size) {
   return scene;
 }
 
-double relmse_at(Scene& scene, const Image& reference, int spp, LightSampling strategy) {
+double relmse_at(Scene& scene, const Image& reference, int spp, LightSampling strategy, const char* sampler = nullptr) {
   scene.render.spp = spp;
+  if (sampler) scene.render.sampler = sampler;
   scene.render.light_sampling = strategy;
   const RenderOutput out = render_image(scene, render_options_for(scene.render));
   return compare_images(out.film.to_image(), reference, {"R", "G", "B"}, 0.1).overall.relmse;
@@ -36,6 +37,21 @@ TEST(AnalyticReference, RendersConvergeToTheClosedFormWithBothLightSamplingStrat
     // unbiased: 64 times the samples, at least ~64 times less error (stratification does better)
     EXPECT_LT(e256, e4 / 40.0) << light_sampling_name(strategy);
     EXPECT_LT(e256, 2e-5) << light_sampling_name(strategy);
+  }
+}
+
+TEST(AnalyticReference, ZSobolAndAutoLightSamplingConvergeToTheClosedForm) {
+  Scene scene = lambert_plane(48);
+  std::string why_not;
+  const std::optional<Image> exact = analytic_reference(scene, why_not);
+  ASSERT_TRUE(exact) << why_not;
+  for (const char* sampler : {"zsobol", "stratified"}) {
+    for (LightSampling strategy : {LightSampling::Auto, LightSampling::Area, LightSampling::SolidAngle}) {
+      if (std::string(sampler) == "stratified" && strategy != LightSampling::Auto) continue;  // the test above
+      const double e4 = relmse_at(scene, *exact, 4, strategy, sampler), e256 = relmse_at(scene, *exact, 256, strategy, sampler);
+      EXPECT_LT(e256, e4 / 40.0) << sampler << " " << light_sampling_name(strategy);
+      EXPECT_LT(e256, 2e-5) << sampler << " " << light_sampling_name(strategy);
+    }
   }
 }
 

@@ -13,7 +13,7 @@ namespace lancer {
 namespace {
 
 TEST(Sampler, DeterministicInPixelSampleAndSeed) {
-  for (SamplerKind k : {SamplerKind::Regular, SamplerKind::Stratified, SamplerKind::Independent, SamplerKind::Sobol}) {
+  for (SamplerKind k : {SamplerKind::Regular, SamplerKind::Stratified, SamplerKind::Independent, SamplerKind::Sobol, SamplerKind::ZSobol}) {
     Sampler a(k, 16, 5), b(k, 16, 5), c(k, 16, 6);
     a.start(3, 4, 7);
     b.start(3, 4, 7);
@@ -58,7 +58,7 @@ TEST(Sampler, RegularPatternIsCentredAndStratifiedForAnySampleCount) {
 }
 
 TEST(Sampler, StratifiedAndSobolFillEveryStratum) {
-  for (SamplerKind k : {SamplerKind::Regular, SamplerKind::Stratified, SamplerKind::Sobol}) {
+  for (SamplerKind k : {SamplerKind::Regular, SamplerKind::Stratified, SamplerKind::Sobol, SamplerKind::ZSobol}) {
     // 16 samples: one per cell of a 4 x 4 grid, in every dimension pair
     for (int dim = 0; dim < 4; ++dim) {
       std::map<int, int> cells;

@@ -35,6 +35,7 @@ class Sampler {
   uint32_t m_spp;
   uint32_t m_seed;
   uint32_t m_pixel_hash = 0;
+  uint32_t m_morton = 0;  // the pixel's Z-order index (ZSobol)
   uint32_t m_sample = 0;
   uint32_t m_dimension = 0;
 };
@@ -44,5 +45,11 @@ Vec2 cmj_2d(uint32_t s, uint32_t n, uint32_t p);
 
 /// Point `index` of the Owen-scrambled Sobol (0,2) sequence for seed.
 Vec2 sobol_owen_2d(uint32_t index, uint32_t seed);
+
+/// Point `index` of the Sobol (0,2) sequence, dimension 0 Owen-scrambled with seed_x and
+/// dimension 1 with seed_y, without shuffling the index (the ZSobol sampler permutes it itself).
+Vec2 sobol_scrambled_2d(uint32_t index, uint32_t seed_x, uint32_t seed_y);
+/// Sobol dimension 0 (the radical inverse in base 2) of index, Owen-scrambled with seed.
+float sobol_scrambled_1d(uint32_t index, uint32_t seed);
 
 }  // namespace lancer

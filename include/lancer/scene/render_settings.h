@@ -15,8 +15,9 @@ enum class SamplerKind : uint8_t {
   Stratified,   // jittered strata: correlated multi-jittered (Kensler 2013), any sample count
   Independent,  // uniform random in every dimension
   Sobol,        // Owen-scrambled, shuffled Sobol (0,2)-sequence pairs (Burley 2020)
+  ZSobol,       // Owen-scrambled Sobol over Morton-ordered pixels (pbrt-v4; Ahmed & Wonka 2020)
 };
-/// Parses "regular" / "stratified" / "independent" / "sobol"; false for anything else.
+/// Parses "regular" / "stratified" / "independent" / "sobol" / "zsobol"; false for anything else.
 bool parse_sampler_kind(const std::string& name, SamplerKind& kind);
 const char* sampler_name(SamplerKind kind);
 

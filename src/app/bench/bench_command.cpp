@@ -80,7 +80,7 @@ RenderOptions options_for(Scene& scene, const Strategy& st, int spp) {
   rs.spp = spp;
   rs.sampler = st.sampler;
   if (!parse_light_sampling(st.light_sampling, rs.light_sampling)) {
-    throw UsageError(fmt::format("--light-sampling: unknown strategy \"{}\" (area or solid-angle)", st.light_sampling));
+    throw UsageError(fmt::format("--light-sampling: unknown strategy \"{}\" (area, solid-angle or auto)", st.light_sampling));
   }
   RenderOptions o = render_options_for(rs);
   o.threads = st.threads;
@@ -230,7 +230,7 @@ int run_bench(BenchArgs& a) {
   }
   for (const std::string& l : a.light_samplings) {
     LightSampling ls;
-    if (!parse_light_sampling(l, ls)) throw UsageError(fmt::format("--light-sampling: unknown strategy \"{}\" (area or solid-angle)", l));
+    if (!parse_light_sampling(l, ls)) throw UsageError(fmt::format("--light-sampling: unknown strategy \"{}\" (area, solid-angle or auto)", l));
   }
   for (const std::string& acc : a.accels) parse_accel(acc);
   std::string csv, markdown;
@@ -272,7 +272,7 @@ Command add_bench_command(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::Range(1, 1 << 20));
   cmd->add_option("--sampler", args->samplers, "Samplers, comma-separated (default: the scene's)")->delimiter(',');
-  cmd->add_option("--light-sampling", args->light_samplings, "Area-light strategies: area, solid-angle (default: the scene's)")
+  cmd->add_option("--light-sampling", args->light_samplings, "Area-light strategies: area, solid-angle, auto (default: the scene's)")
       ->delimiter(',');
   cmd->add_option("--threads", args->threads, "Thread counts, comma-separated (0 = all cores; default 0)")
       ->delimiter(',')
