@@ -261,7 +261,7 @@ bool EmbreeAccel::intersect(const Ray& ray, RawHit& hit) const {
   return true;
 }
 
-void EmbreeAccel::intersect16(const Ray* rays, int n, RawHit* hits, bool* hit) const {
+void EmbreeAccel::intersect16(const Ray* rays, int n, RawHit* hits, bool* hit, bool coherent) const {
   alignas(64) int valid[16];
   alignas(64) RTCRayHit16 rh;
   fill_ray16(rh.ray, valid, rays, n, false);
@@ -271,7 +271,7 @@ void EmbreeAccel::intersect16(const Ray* rays, int n, RawHit* hits, bool* hit) c
   }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  context.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
   rtcIntersect16(valid, m_impl->scene, &context, &rh);
   for (int i = 0; i < n; ++i) {
     hit[i] = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;

@@ -29,6 +29,7 @@ struct RenderArgs {
   bool no_terminator_fix = false;
   bool robust = false;
   bool no_packets = false;
+  std::string integrator = "whitted";  // whitted (recursive) or wavefront
   std::optional<float> aperture, focus_distance;
   std::vector<double> shutter;
   std::string env;             // environment: an image path or R,G,B

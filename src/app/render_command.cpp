@@ -108,6 +108,10 @@ void add_integrator_options(CLI::App* cmd, RenderArgs& a) {
   cmd->add_flag("--no-terminator-fix", a.no_terminator_fix,
                 "Shadow rays leave from the flat triangle, not from Hanika's lifted point (for comparison)");
   cmd->add_flag("--robust", a.robust, "Embree's robust (watertight) traversal, at a cost; see docs/stability.md");
+  cmd->add_option("--integrator", a.integrator,
+                  "whitted (default: one path at a time, depth first) or wavefront (batches of samples, rays "
+                  "traced in 16-ray packets stage by stage; the same image; docs/wavefront.md)")
+      ->check(CLI::IsMember({"whitted", "wavefront"}));
   cmd->add_flag("--no-packets", a.no_packets, "Trace camera rays one by one instead of in 16-ray packets (same image; for measuring)");
   cmd->add_flag("--no-glossy-mis", a.no_glossy_mis,
                 "Glossy lobes see area lights by lobe sampling only (no MIS with light sampling): for checking MIS");

@@ -124,6 +124,7 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
   options.threads = a.threads;
   options.tile_size = a.tile_size;
   options.camera_packets = !a.no_packets;
+  options.wavefront = a.integrator == "wavefront";
   options.track_variance = a.variance || (a.compare.noise_aware && reference);
   options.aovs = aovs;
   options.integrator.offset.fixed_epsilon = a.ray_epsilon;
@@ -222,7 +223,14 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
     result = render_image(scene, options);
   }
   bar.finish();
-  if (verbose) fmt::print(stderr, "{} passes in {:.2f} s\n", result.passes, result.seconds);
+  if (verbose) {
+    fmt::print(stderr, "{} passes in {:.2f} s\n", result.passes, result.seconds);
+    if (!result.note.empty()) fmt::print(stderr, "{}\n", result.note);
+    if (result.counts.recursive_paths > 0) {
+      fmt::print(stderr, "wavefront integrator: {} samples with glossy bounces rendered by the recursive integrator\n",
+                 result.counts.recursive_paths);
+    }
+  }
 
   if (result.spp_done < rs.spp) {
     // stopped: keep what the finished passes hold, marked partial, and exit 128 + signal

@@ -54,11 +54,12 @@ Ray shadow_ray(const ShadingPoint& sp, const Vec3& target, bool at_infinity, con
 }  // namespace
 
 template <class Tap>
-Rgb BasicWhittedIntegrator<Tap>::light_contribution(const ShadingPoint& sp, const Bsdf& bsdf, const LightSample& ls, float pick_pdf,
-                                          float lobe_count, RayCounts& counts) const {
+bool BasicWhittedIntegrator<Tap>::shadow_query(const ShadingPoint& sp, const Bsdf& bsdf, const LightSample& ls, float pick_pdf,
+                                               float lobe_count, Ray& shadow, Rgb& value) const {
+  value = Rgb(0.0f);
   // shadow rays leave above the surface, or from the lifted point of a smooth mesh's front
   const bool above = glm::dot(sp.ng, ls.wi) > 0.0f;
-  if (!above && !sp.lifted()) return Rgb(0.0f);
+  if (!above && !sp.lifted()) return false;
   const Vec3 wo_l = sp.to_local(sp.wo), wi_l = sp.to_local(ls.wi);
   const Rgb plain = eval(bsdf, wo_l, wi_l, diffuse_lobes);
   // the glossy part is shared with lobe sampling, which only reaches directions above the surface
@@ -69,8 +70,7 @@ Rgb BasicWhittedIntegrator<Tap>::light_contribution(const ShadingPoint& sp, cons
                                    : 0.0f;
   }
   const Rgb f = plain + glossy;
-  if (max_component(f) <= 0.0f) return Rgb(0.0f);
-  Ray shadow;
+  if (max_component(f) <= 0.0f) return false;
   if (ls.infinite) {
     shadow = shadow_ray(sp, ls.wi, true, m_options.offset);
   } else if (ls.delta) {
@@ -83,10 +83,20 @@ Rgb BasicWhittedIntegrator<Tap>::light_contribution(const ShadingPoint& sp, cons
     light_point.ng = ls.n;
     shadow = shadow_ray(sp, offset_ray_origin(light_point, sp.si.p - ls.p, m_options.offset), false, m_options.offset);
   }
+  value = f * ls.radiance / (ls.pdf * pick_pdf);
+  return true;
+}
+
+template <class Tap>
+Rgb BasicWhittedIntegrator<Tap>::light_contribution(const ShadingPoint& sp, const Bsdf& bsdf, const LightSample& ls, float pick_pdf,
+                                          float lobe_count, RayCounts& counts) const {
+  Ray shadow;
+  Rgb value;
+  if (!shadow_query(sp, bsdf, ls, pick_pdf, lobe_count, shadow, value)) return Rgb(0.0f);
   ++counts.shadow;
   m_tap.occluded(shadow);
   if (m_scene.occluded(shadow)) return Rgb(0.0f);
-  return f * ls.radiance / (ls.pdf * pick_pdf);
+  return value;
 }
 
 template <class Tap>

@@ -2,6 +2,7 @@
 #include "lancer/render/renderer.h"
 
 #include "lancer/core/error.h"
+#include "lancer/render/wavefront_integrator.h"
 #include "lancer/scene/scene.h"
 
 #include <tbb/enumerable_thread_specific.h>
@@ -19,9 +20,10 @@ namespace lancer {
 namespace {
 
 struct ThreadState {
-  ThreadState(const Scene& scene, const IntegratorOptions& options, bool record)
+  ThreadState(const Scene& scene, const IntegratorOptions& options, bool record, bool wave)
       : integrator(scene, options), recorder(record ? std::make_unique<RayRecorder>() : nullptr) {
     if (record) recording.emplace(scene, options, RecordingRayTap{recorder.get()});
+    if (wave) wavefront = std::make_unique<WavefrontIntegrator>(scene, options);
   }
   /// Radiance along a camera ray (first_hit: its packet query's result, or null for a miss), and
   /// its first visible hit for the AOVs when primary is given.
@@ -36,9 +38,13 @@ struct ThreadState {
   WhittedIntegrator integrator;  // one per thread: it keeps per-call scratch state
   std::unique_ptr<RayRecorder> recorder;                  // with options.record_rays
   std::optional<RecordingWhittedIntegrator> recording;    // the same, appending each ray to recorder
+  std::unique_ptr<WavefrontIntegrator> wavefront;  // with options.wavefront, when the scene allows it
   RayCounts counts;
   std::vector<PendingRay> stack;
 };
+
+/// Camera samples per wavefront batch (a multiple of the 16-ray packet).
+constexpr int wavefront_batch = 1024;
 
 using Clock = std::chrono::steady_clock;
 
@@ -73,7 +79,16 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
   const int tile_count = tiles_x * tiles_y;
 
   const CameraRays& camera = scene.camera_rays();
-  tbb::enumerable_thread_specific<ThreadState> states([&] { return ThreadState(scene, options.integrator, options.record_rays); });
+  bool wave = options.wavefront;
+  if (wave) {
+    const std::string why = wavefront_unsupported(scene, options.record_rays);
+    if (!why.empty()) {
+      out.note = "wavefront integrator: " + why + " not supported yet, rendered by the recursive integrator";
+      wave = false;
+    }
+  }
+  tbb::enumerable_thread_specific<ThreadState> states(
+      [&] { return ThreadState(scene, options.integrator, options.record_rays, wave); });
   std::atomic<int> tiles_done{0};
   std::mutex progress_mutex;
   const auto start = Clock::now();
@@ -140,12 +155,12 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
       }
     };
     // camera rays in packets of 16 consecutive samples (same order of film additions as one by one)
-    struct CameraSample {
+    struct PacketSample {
       int sx, sy, s;
       float px, py;
       bool inside;
     };
-    CameraSample batch[16];
+    PacketSample batch[16];
     Ray rays[16];
     RawHit hits[16];
     bool hit[16];
@@ -157,13 +172,39 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
       }
       scene.accel().intersect16(rays, queued, hits, hit);
       for (int i = 0; i < queued; ++i) {
-        const CameraSample& c = batch[i];
+        const PacketSample& c = batch[i];
         sampler.start(c.sx, c.sy, c.s);
         PrimaryHit h;
         const Rgb l = state.li(rays[i], hit[i] ? &hits[i] : nullptr, true, sampler, aovs ? &h : nullptr);
         accumulate(c.sx, c.sy, c.px, c.py, c.inside, l, h, rays[i].time);
       }
       queued = 0;
+    };
+    // the wavefront integrator's batch: consecutive (pixel, sample) camera samples, handed to the
+    // film in the same order
+    struct WaveSample {
+      float px, py;
+      bool inside;
+    };
+    std::vector<CameraSample> wave_samples;
+    std::vector<WaveSample> wave_film;
+    std::vector<Rgb> wave_radiance;
+    std::vector<PrimaryHit> wave_primary;
+    auto wave_flush = [&] {
+      const int n = int(wave_samples.size());
+      if (n == 0) return;
+      wave_radiance.resize(size_t(n));
+      if (aovs) wave_primary.resize(size_t(n));
+      state.wavefront->render(wave_samples.data(), n, sampler, state.counts, wave_radiance.data(),
+                              aovs ? wave_primary.data() : nullptr);
+      const PrimaryHit none;
+      for (int i = 0; i < n; ++i) {
+        const CameraSample& c = wave_samples[size_t(i)];
+        const WaveSample& w = wave_film[size_t(i)];
+        accumulate(c.px, c.py, w.px, w.py, w.inside, wave_radiance[size_t(i)], aovs ? wave_primary[size_t(i)] : none, c.ray.time);
+      }
+      wave_samples.clear();
+      wave_film.clear();
     };
     auto trace = [&](int sx, int sy, int s, bool inside) __attribute__((always_inline)) {
       sampler.start(sx, sy, s);
@@ -173,6 +214,12 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
       const Vec2 lens = camera.has_aperture() ? sampler.get_2d_at(Sampler::lens_dimension) : Vec2(0.5f);
       const float time = moving ? sampler.get_1d_at(Sampler::time_dimension) : 0.0f;
       const Ray ray = camera.generate(px, py, lens, time);
+      if (state.wavefront) {
+        wave_samples.push_back({ray, sx, sy, s});
+        wave_film.push_back({px, py, inside});
+        if (int(wave_samples.size()) == wavefront_batch) wave_flush();
+        return;
+      }
       if (packets) {
         batch[queued] = {sx, sy, s, px, py, inside};
         rays[queued] = ray;
@@ -200,6 +247,7 @@ RenderOutput render_image(const Scene& scene, const RenderOptions& options) {
       }
     }
     flush();
+    if (state.wavefront) wave_flush();
     const int done = ++tiles_done;
     if (options.progress && progress_mutex.try_lock()) {
       const auto now = Clock::now();

@@ -16,11 +16,6 @@
 namespace lancer {
 namespace {
 
-/// Surfaces that let light through: their back faces are never black or culled.
-bool transmissive(const Material& m) {
-  return m.kind == MaterialKind::Dielectric || (m.kind == MaterialKind::Pbr && m.transmission > 0.0f);
-}
-
 /// A child of ray `parent` one bounce deeper.
 PendingRay child(const PendingRay& parent, RayType type, const Ray& ray, const Rgb& weight, const MediumStack& media) {
   PendingRay p;

@@ -92,8 +92,9 @@ class EmbreeAccel {
 
   bool intersect(const Ray& ray, RawHit& hit) const;
   bool occluded(const Ray& ray) const;
-  /// Closest hits of n <= 16 coherent rays in one rtcIntersect16 packet; hit[i] says which hit.
-  void intersect16(const Ray* rays, int n, RawHit* hits, bool* hit) const;
+  /// Closest hits of n <= 16 rays in one rtcIntersect16 packet; hit[i] says which hit. coherent:
+  /// Embree's hint for rays of nearby origins and directions (camera rays); the hits are the same.
+  void intersect16(const Ray* rays, int n, RawHit* hits, bool* hit, bool coherent = true) const;
   /// Occlusion of n <= 16 shadow rays in one rtcOccluded16 packet.
   void occluded16(const Ray* rays, int n, bool* blocked) const;
 

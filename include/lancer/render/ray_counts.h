@@ -12,6 +12,7 @@ struct RayCounts {
   uint64_t refraction = 0;
   uint64_t nonfinite_samples = 0;  // samples whose radiance was NaN/Inf (dropped, reported)
   double truncated_weight = 0.0;   // path weight (luminance) of specular rays cut by max_depth or min_weight
+  uint64_t recursive_paths = 0;    // wavefront integrator: samples it handed to the recursive one
 
   uint64_t total() const { return camera + shadow + reflection + refraction; }
 
@@ -22,6 +23,7 @@ struct RayCounts {
     refraction += o.refraction;
     nonfinite_samples += o.nonfinite_samples;
     truncated_weight += o.truncated_weight;
+    recursive_paths += o.recursive_paths;
     return *this;
   }
 };

@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <functional>
+#include <string>
 
 namespace lancer {
 
@@ -48,6 +49,9 @@ struct RenderOptions {
   bool camera_packets = true;
   /// Keep every ray query (per thread, in order) for `lancer bench --trace-only`.
   bool record_rays = false;
+  /// The wavefront integrator (render/wavefront_integrator.h) over batches of camera samples; the
+  /// recursive one renders scenes with what it does not handle (RenderOutput::note says why).
+  bool wavefront = false;
 };
 
 struct RenderOutput {
@@ -58,6 +62,7 @@ struct RenderOutput {
   RayCounts counts;
   double seconds = 0.0;
   std::vector<RayRecorder> rays;  // with record_rays: each thread's queries in the order traced
+  std::string note;  // which integrator rendered, when it is not the one asked for (one line), else empty
 };
 
 /// The options a scene's render settings ask for (sampler, filter, depth, light sampling);

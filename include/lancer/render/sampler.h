@@ -23,6 +23,8 @@ class Sampler {
   void start(int px, int py, int sample_index);
   /// The next dimension's id; draw from it with get_*_at.
   uint32_t next_dimension() { return m_dimension++; }
+  /// Continues from `dimension` (the wavefront integrator resumes a path vertex's draws).
+  void seek(uint32_t dimension) { m_dimension = dimension; }
   float get_1d_at(uint32_t dimension, uint32_t sub = 0, uint32_t count = 1) const;
   Vec2 get_2d_at(uint32_t dimension, uint32_t sub = 0, uint32_t count = 1) const;
   float get_1d() { return get_1d_at(next_dimension()); }

@@ -20,6 +20,11 @@ inline bool is_medium_boundary(const Material& m) {
   return m.kind == MaterialKind::Dielectric || (m.kind == MaterialKind::Pbr && m.transmission > 0.0f && !m.thin_walled);
 }
 
+/// Surfaces that let light through: their back faces are never black or culled.
+inline bool transmissive(const Material& m) {
+  return m.kind == MaterialKind::Dielectric || (m.kind == MaterialKind::Pbr && m.transmission > 0.0f);
+}
+
 /// What a clear coat lets through at sp towards wo, 1 - c Fc: it dims the emission below it
 /// (KHR_materials_clearcoat); 1 without a coat.
 float clearcoat_transmittance(const Material& m, const ShadingPoint& sp, const std::vector<Texture>& textures);

@@ -98,6 +98,10 @@ class BasicWhittedIntegrator {
   Rgb direct_light(const ShadingPoint& sp, const Bsdf& bsdf, float lobe_count, Sampler& sampler, RayCounts& counts) const;
   Rgb light_contribution(const ShadingPoint& sp, const Bsdf& bsdf, const LightSample& ls, float pick_pdf, float lobe_count,
                          RayCounts& counts) const;
+  /// light_contribution's shadow query and its value if the query is not blocked; false (value
+  /// zero, no query) when the sample brings nothing.
+  bool shadow_query(const ShadingPoint& sp, const Bsdf& bsdf, const LightSample& ls, float pick_pdf, float lobe_count,
+                    Ray& shadow, Rgb& value) const;
   /// The MIS weight of light `index` found by lobe ray pr (at hit si, or escaping when null).
   float light_mis_weight(const PendingRay& pr, int32_t index, const SurfaceInteraction* si) const;
   /// Background or environment radiance along an escaping ray (with its MIS weight).
@@ -107,6 +111,10 @@ class BasicWhittedIntegrator {
   /// The part of the pixel a cut path of this weight would have brought (for the truncation report).
   double image_share(const Rgb& weight, const MediumStack& media) const;
   void push(std::vector<PendingRay>& stack, PendingRay ray) const;
+
+  // the wavefront integrator runs the same leaf steps (escapes, MIS weights, shadow queries,
+  // delta scattering, the truncation report) over batches of rays
+  friend class WavefrontIntegrator;
 
   const Scene& m_scene;
   IntegratorOptions m_options;

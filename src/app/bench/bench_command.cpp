@@ -29,6 +29,7 @@ struct BenchArgs {
   std::vector<std::string> samplers, light_samplings, accels;
   std::vector<int> threads{0};
   int repeat = 3;
+  std::string integrator = "whitted";
   std::optional<int> width, height, max_depth;
   int reference_spp = 1024;
   std::string cache;
@@ -84,6 +85,7 @@ RenderOptions options_for(Scene& scene, const Strategy& st, int spp) {
   }
   RenderOptions o = render_options_for(rs);
   o.threads = st.threads;
+  o.wavefront = st.wavefront;
   return o;
 }
 
@@ -94,7 +96,7 @@ std::vector<Strategy> strategies(const BenchArgs& a, const Scene& scene) {
   std::vector<Strategy> out;
   for (int t : a.threads)
     for (const auto& s : samplers)
-      for (const auto& l : lights) out.push_back({s, l, t});
+      for (const auto& l : lights) out.push_back({s, l, t, a.integrator == "wavefront"});
   return out;
 }
 
@@ -277,6 +279,8 @@ Command add_bench_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Thread counts, comma-separated (0 = all cores; default 0)")
       ->delimiter(',')
       ->check(CLI::Range(0, 1024));
+  cmd->add_option("--integrator", args->integrator, "whitted (default) or wavefront: the integrator of every render it times")
+      ->check(CLI::IsMember({"whitted", "wavefront"}));
   cmd->add_option("--repeat", args->repeat, "Timed runs per configuration (median, min-max; default 3)")->check(CLI::Range(1, 1000));
   cmd->add_option("--width", args->width, "Image width (default: the scene's)")->check(CLI::Range(1, 32768));
   cmd->add_option("--height", args->height, "Image height (default: the scene's)")->check(CLI::Range(1, 32768));

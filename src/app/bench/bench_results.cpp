@@ -11,6 +11,7 @@ namespace lancer::app {
 std::string Strategy::label() const {
   std::string s = sampler + " / " + light_sampling;
   if (threads > 0) s += fmt::format(" / {} thread{}", threads, threads == 1 ? "" : "s");
+  if (wavefront) s += " / wavefront";
   return s;
 }
 

@@ -12,6 +12,7 @@ struct Strategy {
   std::string sampler;
   std::string light_sampling;
   int threads = 0;
+  bool wavefront = false;  // --integrator wavefront
   std::string label() const;
 };
 
