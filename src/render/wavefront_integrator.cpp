@@ -56,6 +56,7 @@ void WavefrontIntegrator::render(const CameraSample* samples, int n, Sampler& sa
   m_paths.assign(size_t(n), Path{});
   m_nodes.clear();
   m_directs.clear();
+  m_deferred.clear();
   m_slots.clear();
   m_shadow.clear();
   m_current.clear();
@@ -108,7 +109,7 @@ void WavefrontIntegrator::render(const CameraSample* samples, int n, Sampler& sa
         m_nodes[size_t(q.node)].emitted = q.pr.weight * m_recursive.escaped_radiance(q.pr);
         continue;
       }
-      shade(q, si, primary ? primary + q.path : nullptr, m_next);
+      shade(q, si, samples[q.path], sampler, primary ? primary + q.path : nullptr, m_next);
     }
     camera_rays = false;
     std::swap(m_current, m_next);
@@ -119,11 +120,12 @@ void WavefrontIntegrator::render(const CameraSample* samples, int n, Sampler& sa
   for (const Path& path : m_paths)
     if (!path.fallback) assign_dimensions(path);
   for (Direct& d : m_directs) {
-    if (m_paths[size_t(d.path)].fallback) continue;
+    if (d.deferred < 0 || m_paths[size_t(d.path)].fallback) continue;
     const CameraSample& c = samples[d.path];
     sampler.start(c.px, c.py, c.sample);
     sampler.seek(d.dimension);
-    queue_light_samples(d, sampler);
+    const Deferred& e = m_deferred[size_t(d.deferred)];
+    d.first_slot = queue_light_samples(e.sp, e.bsdf, e.lobe_count, sampler);
   }
   counts.shadow += m_shadow.rays.size();
   m_shadow.trace(m_scene.accel());
@@ -148,7 +150,8 @@ void WavefrontIntegrator::render(const CameraSample* samples, int n, Sampler& sa
   }
 }
 
-void WavefrontIntegrator::shade(const Queued& q, const SurfaceInteraction& si, PrimaryHit* primary, std::vector<Queued>& next) {
+void WavefrontIntegrator::shade(const Queued& q, const SurfaceInteraction& si, const CameraSample& c, Sampler& sampler,
+                                PrimaryHit* primary, std::vector<Queued>& next) {
   // BasicWhittedIntegrator::shade, with the direct light deferred and glossy scattering handed
   // to the recursive integrator
   const PendingRay& pr = q.pr;
@@ -208,7 +211,17 @@ void WavefrontIntegrator::shade(const Queued& q, const SurfaceInteraction& si, P
   }
   if (lobes_here & (lobe::diffuse | lobe::glossy)) {
     m_nodes[size_t(q.node)].direct = int32_t(m_directs.size());
-    m_directs.push_back({sp, bsdf, pr.weight, 0.0f, q.path, q.node});
+    Direct d{pr.weight, q.path, q.node};
+    if (pr.type == RayType::Camera || m_direct_dimensions == 0) {
+      // nothing before it on the path draws light samples (a camera ray or its continuations), or
+      // light samples draw nothing: its dimensions are known now, so no need to keep the point
+      sampler.start(c.px, c.py, c.sample);
+      d.first_slot = queue_light_samples(sp, bsdf, 0.0f, sampler);
+    } else {
+      d.deferred = int32_t(m_deferred.size());
+      m_deferred.push_back({sp, bsdf, 0.0f});
+    }
+    m_directs.push_back(d);
   }
   if (!can_bounce) {
     const DeltaLobes d = delta_lobes(bsdf, sp.to_local(sp.wo));
@@ -233,7 +246,9 @@ void WavefrontIntegrator::assign_dimensions(const Path& path) {
     const Node& node = m_nodes[size_t(m_stack.back())];
     m_stack.pop_back();
     if (node.direct >= 0) {
-      m_directs[size_t(node.direct)].dimension = dimension;
+      Direct& d = m_directs[size_t(node.direct)];
+      // a point drawn at shading time was at first_free_dimension, where this walk finds it
+      if (d.deferred >= 0) d.dimension = dimension;
       dimension += m_direct_dimensions;
     }
     for (int32_t c = node.first_child; c >= 0; c = m_nodes[size_t(c)].next_sibling) m_stack.push_back(c);
@@ -256,20 +271,20 @@ Rgb WavefrontIntegrator::path_radiance(const Path& path) const {
   return sum;
 }
 
-void WavefrontIntegrator::queue_light_samples(Direct& d, Sampler& sampler) {
+uint32_t WavefrontIntegrator::queue_light_samples(const ShadingPoint& sp, const Bsdf& bsdf, float lobe_count, Sampler& sampler) {
   // direct_light()'s loop: one slot per light sample in its order, a shadow query for each that
   // brings light; sum_light_samples() adds the slots as direct_light() adds the contributions
-  d.first_slot = uint32_t(m_slots.size());
+  const uint32_t first_slot = uint32_t(m_slots.size());
   auto slot = [&](const LightSample& ls, float pick, float lobe_count) {
     const uint32_t index = uint32_t(m_slots.size());
     m_slots.push_back(Rgb(0.0f));
     if (!ls) return;
     Ray shadow;
-    if (m_recursive.shadow_query(d.sp, d.bsdf, ls, pick, lobe_count, shadow, m_slots.back())) m_shadow.push(shadow, index);
+    if (m_recursive.shadow_query(sp, bsdf, ls, pick, lobe_count, shadow, m_slots.back())) m_shadow.push(shadow, index);
   };
   const std::vector<RenderLight>& lights = m_scene.render_lights();
   const std::vector<uint32_t>& area = m_scene.area_lights();
-  const Vec3& x = d.sp.si.p;
+  const Vec3& x = sp.si.p;
   const LightSampling strategy = m_options.light_sampling;
   if (!area.empty() && m_options.light_samples > 0) {
     const uint32_t n = uint32_t(m_options.light_samples);
@@ -281,7 +296,7 @@ void WavefrontIntegrator::queue_light_samples(Direct& d, Sampler& sampler) {
         const bool mesh = std::holds_alternative<TriangleMeshLight>(light);
         for (uint32_t j = 0; j < n; ++j) {
           const float u_pick = mesh ? sampler.get_1d_at(dim_pick, j, n) : 0.5f;
-          slot(sample_light(light, m_scene.textures, x, sampler.get_2d_at(dk, j, n), u_pick, strategy), 1.0f, d.lobe_count);
+          slot(sample_light(light, m_scene.textures, x, sampler.get_2d_at(dk, j, n), u_pick, strategy), 1.0f, lobe_count);
         }
       }
     } else {
@@ -292,7 +307,7 @@ void WavefrontIntegrator::queue_light_samples(Direct& d, Sampler& sampler) {
         const float lo = k ? cdf[k - 1] : 0.0f, pick = cdf[k] - lo;
         const float u_within = std::clamp((u - lo) / pick, 0.0f, 0x1.fffffep-1f);
         slot(sample_light(lights[area[k]], m_scene.textures, x, sampler.get_2d_at(dim, j, n), u_within, strategy), pick,
-             d.lobe_count);
+             lobe_count);
       }
     }
   }
@@ -305,6 +320,7 @@ void WavefrontIntegrator::queue_light_samples(Direct& d, Sampler& sampler) {
       m_slots.push_back(Rgb(0.0f));
     }
   }
+  return first_slot;
 }
 
 Rgb WavefrontIntegrator::sum_light_samples(const Direct& d) const {

@@ -59,22 +59,28 @@ class WavefrontIntegrator {
     PendingRay pr;
     int32_t path, node;
   };
-  /// A shading point whose direct light is computed once the path's dimensions are known.
+  /// A shading point's direct light: its light samples are slots [first_slot, ...) once drawn.
   struct Direct {
-    ShadingPoint sp;
-    Bsdf bsdf;
     Rgb weight;
-    float lobe_count;
     int32_t path, node;
+    int32_t deferred = -1;   // its Deferred entry while its dimension is not known yet, else -1
     uint32_t dimension = 0;  // the sampler dimension its draws start at
     uint32_t first_slot = 0;
   };
+  /// What drawing the light samples needs, kept until the path's tree is traced.
+  struct Deferred {
+    ShadingPoint sp;
+    Bsdf bsdf;
+    float lobe_count;
+  };
 
   int32_t add_node(int32_t parent);
-  void shade(const Queued& q, const SurfaceInteraction& si, PrimaryHit* primary, std::vector<Queued>& next);
+  void shade(const Queued& q, const SurfaceInteraction& si, const CameraSample& c, Sampler& sampler, PrimaryHit* primary,
+             std::vector<Queued>& next);
   void push_rays(const Queued& q, std::vector<Queued>& next);
   void assign_dimensions(const Path& path);
-  void queue_light_samples(Direct& d, Sampler& sampler);
+  /// Draws the light samples of shading point sp (the sampler at its dimension); the first slot.
+  uint32_t queue_light_samples(const ShadingPoint& sp, const Bsdf& bsdf, float lobe_count, Sampler& sampler);
   Rgb sum_light_samples(const Direct& d) const;
   Rgb path_radiance(const Path& path) const;
 
@@ -86,6 +92,7 @@ class WavefrontIntegrator {
   std::vector<Path> m_paths;
   std::vector<Node> m_nodes;
   std::vector<Direct> m_directs;
+  std::vector<Deferred> m_deferred;
   std::vector<Queued> m_current, m_next, m_children;
   std::vector<PendingRay> m_spawned;
   std::vector<Rgb> m_slots;  // every light sample's unblocked value, in direct_light's order
