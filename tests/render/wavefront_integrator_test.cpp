@@ -48,16 +48,22 @@ float max_abs_difference(const Image& a, const Image& b) {
 }
 
 TEST(WavefrontIntegrator, EqualsTheRecursiveIntegrator) {
-  for (const char* name : {"cornell.json", "cornell-area.json", "knot.json", "whitted.json", "penumbra.json"}) {
+  // dof: thin lens; glass-absorption.gltf: nested absorbing media; textured.gltf: textures. The
+  // glTF materials' rough lobes send some samples to the recursive integrator (they count their
+  // rays twice); the native scenes have none
+  for (const char* name : {"cornell.json", "cornell-area.json", "knot.json", "whitted.json", "penumbra.json", "dof.json",
+                           "glass-absorption.gltf", "textured.gltf"}) {
     const Scene s = small_scene(name);
     const RenderOutput recursive = render_image(s, options(s, false));
     const RenderOutput wave = render_image(s, options(s, true));
     EXPECT_TRUE(wave.note.empty()) << name << ": " << wave.note;
-    EXPECT_EQ(wave.counts.recursive_paths, 0u) << name;
+    const bool gltf = std::string(name).find(".gltf") != std::string::npos;
+    if (!gltf) EXPECT_EQ(wave.counts.recursive_paths, 0u) << name;
     const Image a = recursive.film.to_state_image(), b = wave.film.to_state_image();
     ASSERT_EQ(a.pixels.size(), b.pixels.size());
     EXPECT_EQ(max_abs_difference(a, b), 0.0f) << name;
     EXPECT_TRUE(a.pixels == b.pixels) << name;  // AOV and variance sums too
+    if (gltf) continue;
     // the same queries, only grouped otherwise
     EXPECT_EQ(wave.counts.camera, recursive.counts.camera) << name;
     EXPECT_EQ(wave.counts.shadow, recursive.counts.shadow) << name;
