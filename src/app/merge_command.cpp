@@ -14,6 +14,7 @@ namespace {
 
 // metadata that must agree between pieces (render time, crop and version may differ)
 const char* const same_keys[] = {"lancer:scene_path", "lancer:scene_hash", "lancer:spp", "lancer:seed", "lancer:max_depth",
+                                 "lancer:split_depth",
                                  "lancer:sampler", "lancer:filter", "lancer:filter_radius", "lancer:light_samples",
                                  "lancer:light_sampling", "lancer:ray_epsilon", "lancer:width", "lancer:height",
                                  "lancer:shutter"};

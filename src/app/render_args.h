@@ -16,7 +16,7 @@ enum class Verbosity { Quiet, Normal, Verbose };
 struct RenderArgs {
   std::string scene;
   std::vector<std::string> outputs;
-  std::optional<int> spp, width, height, max_depth;
+  std::optional<int> spp, width, height, max_depth, split_depth;
   std::optional<double> scale;
   std::optional<uint32_t> seed;
   int threads = 0;

@@ -90,11 +90,14 @@ void add_camera_options(CLI::App* cmd, RenderArgs& a) {
 
 void add_integrator_options(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--max-depth", a.max_depth, "Maximum reflection and refraction bounces, delta or glossy (default 8)")->check(CLI::Range(0, 100000));
+  cmd->add_option("--split-depth", a.split_depth,
+                  "Glass hits below this depth trace both reflection and refraction, deeper ones one of them chosen by weight (default: the scene's)")
+      ->check(CLI::Range(0, 100000));
   cmd->add_option("--seed", a.seed, "Random seed");
   cmd->add_option("--ray-epsilon", a.ray_epsilon,
                   "Fixed ray-origin offset in scene units (default 0: offsets from floating-point error bounds)")
       ->check(non_negative);
-  cmd->add_option("--sampler", a.sampler, "Sampler: regular, stratified (default), independent, sobol or zsobol")
+  cmd->add_option("--sampler", a.sampler, "Sampler: regular, stratified, independent, sobol (default) or zsobol")
       ->check(CLI::IsMember({"regular", "stratified", "independent", "sobol", "zsobol"}));
   cmd->add_option("--filter", a.filter, "Pixel filter: box (default), tent, gaussian or mitchell")
       ->check(CLI::IsMember({"box", "tent", "gaussian", "mitchell"}));
@@ -102,7 +105,7 @@ void add_integrator_options(CLI::App* cmd, RenderArgs& a) {
       ->check(CLI::Range(0.5f, 8.0f));
   cmd->add_option("--light-samples", a.light_samples, "Shadow rays per area light per shading point (default 1)")
       ->check(CLI::Range(0, 4096));
-  cmd->add_option("--light-sampling", a.light_sampling, "Area-light sampling: solid-angle (default), area or auto (solid angle where the light looks large)");
+  cmd->add_option("--light-sampling", a.light_sampling, "Area-light sampling: auto (default: solid angle where the light's distance varies over it, else area), area or solid-angle");
   cmd->add_option("--glossy-samples", a.glossy_samples, "Lobe rays at the first glossy hit of a path (default 4)")
       ->check(CLI::Range(1, 4096));
   cmd->add_flag("--no-terminator-fix", a.no_terminator_fix,

@@ -160,6 +160,7 @@ int render_frame(const RenderArgs& a, std::optional<double> frame_time, const st
       {"lancer:spp", rs.spp},
       {"lancer:seed", int(rs.seed)},
       {"lancer:max_depth", rs.max_depth},
+      {"lancer:split_depth", rs.split_depth},
       {"lancer:sampler", std::string(sampler_name(options.sampler))},
       {"lancer:filter", std::string(filter_name(options.filter.kind))},
       {"lancer:filter_radius", options.filter.radius},

@@ -95,6 +95,7 @@ void apply_render_overrides(Scene& scene, const RenderArgs& a, const std::vector
   apply_size(rs, a);
   if (a.spp) rs.spp = *a.spp;
   if (a.max_depth) rs.max_depth = *a.max_depth;
+  if (a.split_depth) rs.split_depth = *a.split_depth;
   if (a.seed) rs.seed = *a.seed;
   if (shutter.size() == 2) {
     rs.shutter_open = shutter[0];

@@ -39,7 +39,7 @@ bool same_value(const MetadataValue& v, const std::string& text) {
 const char* const render_identity_keys[] = {
     "lancer:scene_path", "lancer:scene_hash", "lancer:scene_options", "lancer:overrides", "lancer:camera",
     "lancer:environment",
-    "lancer:seed", "lancer:max_depth", "lancer:sampler", "lancer:filter", "lancer:filter_radius",
+    "lancer:seed", "lancer:max_depth", "lancer:split_depth", "lancer:sampler", "lancer:filter", "lancer:filter_radius",
     "lancer:light_samples", "lancer:light_sampling", "lancer:glossy_samples", "lancer:integrator",
     "lancer:ray_epsilon", "lancer:width", "lancer:height", "lancer:shutter", "lancer:crop", "lancer:variance", "lancer:aov",
     nullptr};

@@ -73,6 +73,7 @@ struct Parser {
     s.height = int(r.get_int("height", s.height, 1, 32768));
     s.spp = int(r.get_int("spp", s.spp, 1, 1 << 20));
     s.max_depth = int(r.get_int("max_depth", s.max_depth, 0, 100000));
+    s.split_depth = int(r.get_int("split_depth", s.split_depth, 0, 100000));
     s.seed = uint32_t(r.get_int("seed", s.seed, 0, 0xffffffffLL));
     s.background = r.get_color("background", s.background);
     s.sampler = r.get_string("sampler", s.sampler);
@@ -100,7 +101,7 @@ struct Parser {
       const std::string ls = r.get_string("light_sampling");
       if (!parse_light_sampling(ls, s.light_sampling)) r.fail("light_sampling", fmt::format("unknown strategy \"{}\" (expected area, solid-angle or auto)", ls));
     }
-    r.check_unused({"width", "height", "spp", "max_depth", "seed", "background", "sampler", "filter", "light_samples", "light_sampling", "glossy_samples", "shutter"});
+    r.check_unused({"width", "height", "spp", "max_depth", "split_depth", "seed", "background", "sampler", "filter", "light_samples", "light_sampling", "glossy_samples", "shutter"});
   }
 
   void material(const std::string& name, JsonObject m) {

@@ -56,6 +56,7 @@ RenderOptions render_options_for(const RenderSettings& rs) {
   if (!parse_filter_kind(rs.filter, o.filter.kind)) throw UsageError("unknown filter \"" + rs.filter + "\"");
   o.filter.radius = rs.filter_radius > 0.0f ? rs.filter_radius : default_filter_radius(o.filter.kind);
   o.integrator.max_depth = rs.max_depth;
+  o.integrator.split_depth = rs.split_depth;
   o.integrator.light_samples = rs.light_samples;
   o.integrator.light_sampling = rs.light_sampling;
   o.integrator.glossy_samples = rs.glossy_samples;

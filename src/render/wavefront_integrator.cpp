@@ -66,6 +66,8 @@ void WavefrontIntegrator::render(const CameraSample* samples, int n, Sampler& sa
     PendingRay camera;
     camera.ray = samples[i].ray;
     camera.media = m_scene.camera_media();
+    sampler.start(samples[i].px, samples[i].py, samples[i].sample);
+    camera.key = sampler.sample_key();
     m_paths[size_t(i)].root = add_node(-1);
     m_current.push_back({camera, i, m_paths[size_t(i)].root});
   }

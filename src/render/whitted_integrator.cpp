@@ -1,9 +1,11 @@
 // The Whitted integrator: background on miss, emission + ambient + direct light with shadow
 // rays, delta lobes traced by splitting (mirror reflection, Fresnel-weighted reflection and
-// refraction), glossy lobes sampled and combined with light sampling by the power heuristic.
+// refraction; past split_depth one of a dielectric's two, chosen by weight), glossy lobes
+// sampled and combined with light sampling by the power heuristic.
 #include "lancer/render/whitted_integrator.h"
 
 #include "lancer/bsdf/optics.h"
+#include "lancer/core/hash.h"
 #include "lancer/light/area_emission.h"
 #include "lancer/render/medium_crossing.h"
 #include "lancer/render/shading_point.h"
@@ -16,9 +18,11 @@
 namespace lancer {
 namespace {
 
-/// A child of ray `parent` one bounce deeper.
-PendingRay child(const PendingRay& parent, RayType type, const Ray& ray, const Rgb& weight, const MediumStack& media) {
+/// A child of ray `parent` one bounce deeper; `branch` tells it from its siblings.
+PendingRay child(const PendingRay& parent, RayType type, const Ray& ray, const Rgb& weight, const MediumStack& media,
+                 uint32_t branch) {
   PendingRay p;
+  p.key = hash_combine(parent.key, branch);
   p.ray = ray;
   p.weight = weight;
   p.depth = parent.depth + 1;
@@ -99,6 +103,7 @@ Rgb BasicWhittedIntegrator<Tap>::trace(const Ray& camera_ray, const RawHit* firs
   PendingRay camera;
   camera.ray = camera_ray;
   camera.media = m_scene.camera_media();
+  camera.key = sampler.sample_key();
   stack.push_back(camera);
   while (!stack.empty()) {
     PendingRay pr = stack.back();
@@ -212,7 +217,21 @@ template <class Tap>
 void BasicWhittedIntegrator<Tap>::scatter_delta(const PendingRay& pr, const ShadingPoint& sp, const Bsdf& bsdf, const MediumStack& beyond,
                                       float eta, std::vector<PendingRay>& stack) const {
   const DeltaLobes d = delta_lobes(bsdf, sp.to_local(sp.wo));
-  for (int i = 0; i < d.count; ++i) {
+  int first = 0, end = d.count;
+  float scale = 1.0f;
+  if (d.count == 2 && pr.depth >= m_options.split_depth) {
+    // past the split depth a dielectric continues along one of its two lobes, chosen with
+    // probability p_i proportional to the luminance of its weight and weighted 1 / p_i: the same
+    // expected radiance from one ray instead of two (a hash of the path, not a sampler dimension,
+    // draws the choice, so it does not depend on the order the paths are traced in)
+    const float w0 = luminance(pr.weight * d.lobes[0].weight), w1 = luminance(pr.weight * d.lobes[1].weight);
+    if (!(w0 + w1 > 0.0f)) return;
+    const float p0 = w0 / (w0 + w1);
+    first = unit_float(hash_u32(pr.key)) < p0 ? 0 : 1;
+    end = first + 1;
+    scale = 1.0f / (first == 0 ? p0 : 1.0f - p0);
+  }
+  for (int i = first; i < end; ++i) {
     const BsdfSample& l = d.lobes[i];
     const bool transmitted = l.lobe & lobe::transmission;
     Vec3 wi = glm::normalize(sp.to_world(l.wi));
@@ -225,7 +244,7 @@ void BasicWhittedIntegrator<Tap>::scatter_delta(const PendingRay& pr, const Shad
       wi = refract(sp.wo, sp.ng, 1.0f / eta, wg, cos_t) ? glm::normalize(wg) : -sp.ng;
     }
     push(stack, child(pr, transmitted ? RayType::Refraction : RayType::Reflection, spawn_ray(sp.si, wi, m_options.offset),
-                      pr.weight * l.weight, transmitted ? beyond : pr.media));
+                      pr.weight * l.weight * scale, transmitted ? beyond : pr.media, uint32_t(i)));
   }
 }
 
@@ -243,7 +262,7 @@ void BasicWhittedIntegrator<Tap>::scatter_glossy(const PendingRay& pr, const Sha
     const Vec3 wi = glm::normalize(sp.to_world(s.wi));
     if (transmitted ? glm::dot(wi, sp.ng) >= 0.0f : glm::dot(wi, sp.ng) <= 0.0f) continue;
     PendingRay r = child(pr, transmitted ? RayType::Refraction : RayType::Reflection, spawn_ray(sp.si, wi, m_options.offset),
-                         pr.weight * s.weight / float(k), transmitted ? beyond : pr.media);
+                         pr.weight * s.weight / float(k), transmitted ? beyond : pr.media, 16U + uint32_t(j));
     // light sampling covers only directions above the surface: a transmitted lobe ray counts
     // what it hits in full
     r.lobe_pdf = transmitted ? 0.0f : s.pdf;

@@ -41,15 +41,15 @@ TEST(Resume, AFinishedRenderGoesOnToAHigherSppBitIdentically) {
 }
 
 TEST(Resume, TheStratifiedSamplerStartsOverAndStillEqualsTheStraightRender) {
-  // stratified (the default) and regular lay their pattern over the whole spp: 4 spp are not the
-  // first 4 of 12, so lancer renders 12 from the start and says so
+  // stratified and regular lay their pattern over the whole spp: 4 spp are not the first 4 of
+  // 12, so lancer renders 12 from the start and says so
   const std::string dir = test::temp_dir("resume-strat");
-  const std::string out = dir + "/s.exr", straight = dir + "/straight.exr";
-  ASSERT_EQ(run_lancer("render" + small + " --spp 4 -o " + out).exit_code, 0);
-  const auto r = run_lancer("render" + small + " --spp 12 --resume -o " + out);
+  const std::string out = dir + "/s.exr", straight = dir + "/straight.exr", strat = small + " --sampler stratified";
+  ASSERT_EQ(run_lancer("render" + strat + " --spp 4 -o " + out).exit_code, 0);
+  const auto r = run_lancer("render" + strat + " --spp 12 --resume -o " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("starting over"), std::string::npos) << r.output;
-  ASSERT_EQ(run_lancer("render" + small + " --spp 12 -o " + straight).exit_code, 0);
+  ASSERT_EQ(run_lancer("render" + strat + " --spp 12 -o " + straight).exit_code, 0);
   EXPECT_EQ(read_image(out).pixels, read_image(straight).pixels);
 }
 

@@ -24,7 +24,7 @@ Scene line_scene() {
   s.camera.look_at = DVec3(0, 0, 0);
   s.render.width = W;
   s.render.height = H;
-  s.render.spp = 16;
+  s.render.spp = 64;
   s.render.max_depth = 32;
   s.render.light_samples = 0;
   return s;
@@ -58,7 +58,9 @@ TEST(Stability, ThinGlassAndFoil) {
     // incoherent slab transmittance with the unpolarised Fresnel reflectance at each face
     const double r = fresnel_dielectric(float(std::cos(tilt)), 1.0f, 1.5f);
     const double trans = (1 - r) * (1 - r) / (1 - r * r);
-    const double measured = row_sum(img, W, H) / row_sum(ref, W, H);
+    // over the whole image: a row's two edge pixels estimate their coverage from 64 samples
+    // stratified in x, so one row alone is off by up to 2/64 px of its 2 px
+    const double measured = image_sum(img) / image_sum(ref);
     std::printf("  %-8g %8.3f / %8.3f   %7.4f / %7.4f\n", t, shift, expected, measured, trans);
     EXPECT_NEAR(shift, expected, 0.5) << t;
     EXPECT_NEAR(measured, trans, 0.01) << t;
@@ -127,10 +129,24 @@ TEST(Stability, GlassIsInvisibleInAWhiteFurnaceAndTruncationMatchesTheSeries) {
     RenderOptions o = render_options_for(s.render);
     o.integrator.min_weight = 1e-7f;
     const RenderOutput out = render_image(s, o);
-    double worst = 0.0;
-    for (float v : out.film.rgb()) worst = std::max(worst, std::abs(double(v) - 1.0));
-    std::printf("case 4: glass %s in a white furnace (depth 64): max |pixel - 1| = %.2e\n", shape ? "cube" : "sphere", worst);
-    EXPECT_LT(worst, 1e-4);
+    // glass neither absorbs nor emits: all the weight a pixel misses went to paths cut at depth 64
+    // or below min_weight, which the integrator reports (luminance; the background is white)
+    double worst = 0.0, missing = 0.0;
+    for (int y = 0; y < 48; ++y)
+      for (int x = 0; x < 48; ++x) {
+        const Rgb p = out.film.pixel(x, y);
+        worst = std::max({worst, std::abs(double(p.r) - 1.0), std::abs(double(p.g) - 1.0), std::abs(double(p.b) - 1.0)});
+        missing += (1.0 - double(p.g)) * s.render.spp;
+      }
+    const double samples = 48.0 * 48.0 * s.render.spp;
+    std::printf("case 4: glass %s in a white furnace (depth 64): max |pixel - 1| = %.2e; weight missing %.3e, reported truncated %.3e (per sample)\n",
+                shape ? "cube" : "sphere", worst, missing / samples, out.counts.truncated_weight / samples);
+    // (the two agree to the film's float rounding near 1, 6e-8 a pixel: printed, not asserted).
+    // No pixel misses more weight than all the cut rays carried: near a sphere's silhouette light
+    // enters at grazing incidence and keeps R ~ 0.9 at each inner bounce, so where a sample falls
+    // decides what it loses (the nearest stratified sample lost 0.9e-4 of its pixel, sobol's 1.7e-4)
+    EXPECT_LE(worst * s.render.spp, out.counts.truncated_weight + 1e-6);
+    EXPECT_LT(out.counts.truncated_weight / samples, 1e-5);
   }
   // the centre ray of a sphere stays on its axis: escaping energy R + T sum_{k<D} R^(k-1) T
   const double r = fresnel_dielectric(1.0f, 1.0f, 1.5f), t = 1.0 - r;

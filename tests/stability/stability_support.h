@@ -93,6 +93,13 @@ inline double row_centroid(const std::vector<float>& rgb, int width, int height)
   return sum > 0.0 ? sx / sum : -1.0;
 }
 
+/// The green channel summed over the whole image.
+inline double image_sum(const std::vector<float>& rgb) {
+  double sum = 0.0;
+  for (size_t i = 1; i < rgb.size(); i += 3) sum += rgb[i];
+  return sum;
+}
+
 inline double row_sum(const std::vector<float>& rgb, int width, int height) {
   const int y = height / 2;
   double sum = 0.0;

@@ -12,8 +12,12 @@ namespace lancer {
 /// point's height above the light's plane). Where it varies by less than this factor over the
 /// light as seen from the point (far or small lights), area sampling has about the same variance
 /// at a fraction of the cost of a spherical rectangle or triangle (~16 ns against ~135 ns a
-/// sample), so Auto samples by area there and by solid angle elsewhere.
-inline constexpr float auto_jacobian_ratio = 2.0f;
+/// sample), so Auto samples by area there and by solid angle elsewhere. The factor 3 was measured
+/// (docs/sampling.md, "Auto's threshold"): at 2 the penumbra scene, whose noise is visibility, paid
+/// 40 % more time to an error for solid angles that did not lower it; above 3 the plane under a
+/// large near light gave back solid-angle sampling's gain (its relMSE at 16 spp, against that at
+/// 2: 2.1x at 3, 6x at 4, 16x at 5, 34x = area's from 8 on).
+inline constexpr float auto_jacobian_ratio = 3.0f;
 
 /// Auto's choice at a point whose squared distances to the nearest and farthest points of a
 /// planar light are d_min2 and d_max2: solid angle when (d_max / d_min)^3 >= auto_jacobian_ratio.

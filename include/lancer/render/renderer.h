@@ -20,7 +20,7 @@ class Scene;
 struct RenderOptions {
   int threads = 0;     // 0 = all cores
   int tile_size = 16;  // pixels per tile side; the image does not depend on it
-  SamplerKind sampler = SamplerKind::Stratified;
+  SamplerKind sampler = SamplerKind::Sobol;
   PixelFilter filter;           // box of radius 0.5 = each sample counts for its own pixel only
   bool track_variance = false;  // the film also estimates each pixel's variance of the mean
   uint8_t aovs = 0;             // aov:: bits: the film also keeps these, filtered like the colour

@@ -31,6 +31,8 @@ class Sampler {
   Vec2 get_2d() { return get_2d_at(next_dimension()); }
 
   SamplerKind kind() const { return m_kind; }
+  /// A hash of (seed, pixel, sample index): the key of the sample's path tree.
+  uint32_t sample_key() const;
 
  private:
   SamplerKind m_kind;

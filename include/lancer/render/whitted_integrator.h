@@ -28,10 +28,11 @@ struct LightSample;
 
 struct IntegratorOptions {
   int max_depth = 8;          // specular and glossy bounces; primary ray = depth 0
+  int split_depth = 100000;   // dielectric hits at a depth below it trace both delta lobes, deeper ones one by weight
   float min_weight = 1e-4f;   // rays whose path weight falls below this are not traced
   OffsetPolicy offset;
   int light_samples = 1;      // shadow rays per area light per shading point, stratified over the light
-  LightSampling light_sampling = LightSampling::SolidAngle;
+  LightSampling light_sampling = LightSampling::Auto;
   int max_separate_emitters = 8;  // with more area lights, light_samples in total, lights chosen by power
   int glossy_samples = 4;     // lobe rays at the first glossy hit of a path (1 at later ones)
   bool glossy_mis = true;     // false: glossy lobes see area lights through lobe sampling only
@@ -53,6 +54,7 @@ struct PendingRay {
   float lobe_count = 0.0f;
   Vec3 lobe_origin{0.0f};      // the shading point it left
   bool glossy_split = false;   // a glossy hit upstream already split the path
+  uint32_t key = 0;            // the camera sample and the branches taken: draws the choice of a lobe past split_depth
 };
 
 /// What the integrator does with each ray it traces: nothing when rendering, or append it to a

@@ -32,13 +32,16 @@ struct RenderSettings {
   int height = 512;
   int spp = 16;
   int max_depth = 8;   // primary ray = depth 0; a hit at depth d spawns specular rays if d < max_depth
+  /// A dielectric hit at depth d < split_depth traces both its reflected and refracted rays
+  /// (Whitted); deeper, one of them, chosen by weight (same mean, fewer rays: docs/sampling.md)
+  int split_depth = 100000;
   uint32_t seed = 0;
   Rgb background{0.0f};  // radiance of rays that leave the scene
-  std::string sampler = "stratified";   // regular, stratified, independent, sobol
+  std::string sampler = "sobol";        // regular, stratified, independent, sobol, zsobol
   std::string filter = "box";           // box, tent, gaussian, mitchell
   float filter_radius = 0.0f;           // pixels; 0 = the filter's customary radius
   int light_samples = 1;                // shadow rays per area light per shading point
-  LightSampling light_sampling = LightSampling::SolidAngle;
+  LightSampling light_sampling = LightSampling::Auto;
   int glossy_samples = 4;               // lobe rays at the first glossy hit of a path
   double shutter_open = 0.0;            // seconds; motion is blurred over [open, close]
   double shutter_close = 0.0;
