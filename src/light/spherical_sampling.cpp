@@ -25,28 +25,23 @@ SphericalRectangle::SphericalRectangle(const Vec3& s, const Vec3& ex, const Vec3
   y1 = y0 + ey_length;
   y0sq = y0 * y0;
   y1sq = y1 * y1;
-  // the inner normals of the four great-circle edges, in closed form for an axis-aligned
-  // rectangle (Urena et al. 2013, section 3.1): n0, n2 lie in the yz plane, n1, n3 in the xz plane
-  const float l0 = std::sqrt(z0sq + y0sq), l1 = std::sqrt(z0sq + x1 * x1), l2 = std::sqrt(z0sq + y1sq),
-              l3 = std::sqrt(z0sq + x0 * x0);
-  const float n0y = z0 / l0, n0z = -y0 / l0, n1x = -z0 / l1, n1z = x1 / l1;
-  const float n2y = -z0 / l2, n2z = y1 / l2, n3x = z0 / l3, n3z = -x0 / l3;
-  // the angle between -a and b, a = (0, ay, az) and b = (bx, 0, bz) or the other way round, by
-  // atan2 of |cross| and dot (acos of a dot near +-1, a point close to the light's plane, keeps
-  // only half the digits). The terms glm::cross and glm::dot would form with the zero components
-  // are +-0 and are left out: the sums, and so the angles, are bit for bit those of the full
-  // vectors' (a zero's sign is lost only in a term that is squared, or in a dot of 0 where |cross| is 1)
-  auto angle = [](float ay, float az, float bx, float bz) {
-    const float cx = ay * bz, cy = az * bx, cz = bx * ay;
-    return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), -(az * bz));
-  };
-  const float g0 = angle(n0y, n0z, n1x, n1z), g1 = angle(n2y, n2z, n1x, n1z), g2 = angle(n2y, n2z, n3x, n3z),
-              g3 = angle(n0y, n0z, n3x, n3z);
-  b0 = n0z;
-  b1 = n2z;
+  // the inner normals of the four great-circle edges n0..n3 (Urena et al. 2013, section 3.1) are,
+  // for the axis-aligned rectangle, n0 ~ (0, z0, -y0), n1 ~ (-z0, 0, x1), n2 ~ (0, -z0, y1),
+  // n3 ~ (z0, 0, -x0), and the angle g between two at the vertex (x, y, z0) is
+  // atan2(|n x n'|, -n . n') = atan2(|z0| r, +-x y), r = |(x, y, z0)|: the angle of the complex
+  // number (+-t + i |z0|) r, t = x y / r. A sum of two angles is the angle of the product; taken
+  // minus pi, A = g0 + g1 - pi and B = g2 + g3 - pi lie in (-pi, pi) away from atan2's cut where
+  // they are small (a small or far light), and the solid angle g0 + g1 + g2 + g3 - 2 pi is A + B
+  // (the classical sum of atan(x y / (z0 r)) over the corners, two corners per atan2)
+  const float az = -z0, az2 = z0sq;  // |z0|, z0 <= 0
+  const float t0 = x1 * y0 / std::sqrt(x1 * x1 + y0sq + z0sq), t1 = x1 * y1 / std::sqrt(x1 * x1 + y1sq + z0sq),
+              t2 = x0 * y1 / std::sqrt(x0 * x0 + y1sq + z0sq), t3 = x0 * y0 / std::sqrt(x0 * x0 + y0sq + z0sq);
+  const float a = std::atan2(az * (t1 - t0), t0 * t1 + az2), b = std::atan2(az * (t3 - t2), t2 * t3 + az2);
+  b0 = -y0 / std::sqrt(z0sq + y0sq);  // n0z and n2z of the unit normals
+  b1 = y1 / std::sqrt(z0sq + y1sq);
   b0sq = b0 * b0;
-  k = 2.0f * pi - g2 - g3;
-  solid_angle = std::max(0.0f, g0 + g1 - k);
+  k = pi - b;  // 2 pi - g2 - g3
+  solid_angle = std::max(0.0f, a + b);
   // seen nearly edge-on the solid angle is a small difference of angles near 2 pi: no digits
   // are left in it, and the light is then as well sampled by area (solid_angle 0 says so)
   if (std::abs(z0) < 1e-3f * std::max(ex_length, ey_length)) solid_angle = 0.0f;
