@@ -3,24 +3,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lancer {
 
-SphericalRectangle::SphericalRectangle(const Vec3& s, const Vec3& ex, const Vec3& ey, const Vec3& origin) : o(origin) {
-  ex_length = glm::length(ex);
-  ey_length = glm::length(ey);
+RectangleFrame::RectangleFrame(const Vec3& ex, const Vec3& ey) : ex_length(glm::length(ex)), ey_length(glm::length(ey)) {
   x = ex / ex_length;
   y = ey / ey_length;
   z = glm::cross(x, y);
+}
+
+SphericalRectangle::SphericalRectangle(const Vec3& s, const Vec3& ex, const Vec3& ey, const Vec3& o)
+    : SphericalRectangle(s, RectangleFrame(ex, ey), o) {}
+
+SphericalRectangle::SphericalRectangle(const Vec3& s, const RectangleFrame& f, const Vec3& o)
+    : ex_length(f.ex_length), ey_length(f.ey_length) {
   const Vec3 d = s - o;
-  z0 = glm::dot(d, z);
-  if (z0 > 0.0f) {  // z points away from the rectangle
-    z = -z;
-    z0 = -z0;
-  }
+  z0 = -std::abs(glm::dot(d, f.z));  // the z axis points away from the rectangle
   z0sq = z0 * z0;
-  x0 = glm::dot(d, x);
-  y0 = glm::dot(d, y);
+  x0 = glm::dot(d, f.x);
+  y0 = glm::dot(d, f.y);
   x1 = x0 + ex_length;
   y1 = y0 + ey_length;
   y0sq = y0 * y0;
@@ -37,10 +39,11 @@ SphericalRectangle::SphericalRectangle(const Vec3& s, const Vec3& ex, const Vec3
   const float t0 = x1 * y0 / std::sqrt(x1 * x1 + y0sq + z0sq), t1 = x1 * y1 / std::sqrt(x1 * x1 + y1sq + z0sq),
               t2 = x0 * y1 / std::sqrt(x0 * x0 + y1sq + z0sq), t3 = x0 * y0 / std::sqrt(x0 * x0 + y0sq + z0sq);
   const float a = std::atan2(az * (t1 - t0), t0 * t1 + az2), b = std::atan2(az * (t3 - t2), t2 * t3 + az2);
-  b0 = -y0 / std::sqrt(z0sq + y0sq);  // n0z and n2z of the unit normals
+  const float l0sq = z0sq + y0sq;
+  b0 = -y0 / std::sqrt(l0sq);  // n0z and n2z of the unit normals
   b1 = y1 / std::sqrt(z0sq + y1sq);
-  b0sq = b0 * b0;
-  k = pi - b;  // 2 pi - g2 - g3
+  one_minus_b0sq = z0sq / l0sq;
+  g23 = b;
   solid_angle = std::max(0.0f, a + b);
   // seen nearly edge-on the solid angle is a small difference of angles near 2 pi: no digits
   // are left in it, and the light is then as well sampled by area (solid_angle 0 says so)
@@ -48,18 +51,20 @@ SphericalRectangle::SphericalRectangle(const Vec3& s, const Vec3& ex, const Vec3
 }
 
 Vec2 SphericalRectangle::sample(float u, float v) const {
-  // 1. the x coordinate from the sub-area u * S
-  const float au = u * solid_angle + k;
-  const float fu = (std::cos(au) * b0 - b1) / std::sin(au);
-  float cu = std::copysign(1.0f, fu) / std::sqrt(fu * fu + b0sq);
-  cu = std::clamp(cu, -1.0f, 1.0f);
-  float xu = -(cu * z0) / std::max(std::sqrt(1.0f - cu * cu), 1e-12f);
+  // 1. the x coordinate from the sub-area u * S: Urena et al.'s au = u S + k is pi + phi, so
+  // cos au = -cos phi and sin au = -sin phi, with phi small for a small light (no rounding to pi)
+  const float phi = u * solid_angle - g23;
+  const float fu = (std::cos(phi) * b0 + b1) / std::sin(phi);
+  // cu = sign(fu) / sqrt(fu^2 + b0^2) and xu = -cu z0 / sqrt(1 - cu^2) = sign(fu) |z0| / sqrt(q),
+  // q = fu^2 + b0^2 - 1 = fu^2 - z0^2 / (z0^2 + y0^2) (no 1 - cu^2 of a cu rounded near 1)
+  const float q = fu * fu - one_minus_b0sq;
+  float xu = q > 0.0f ? std::copysign(z0, fu) / std::sqrt(q) : std::copysign(std::numeric_limits<float>::infinity(), fu);
   xu = std::clamp(xu, x0, x1);
   // 2. the y coordinate, linear in h = y / |(xu, y, z0)|
-  const float d = std::sqrt(xu * xu + z0sq);
-  const float h0 = y0 / std::sqrt(d * d + y0sq), h1 = y1 / std::sqrt(d * d + y1sq);
+  const float dsq = xu * xu + z0sq;
+  const float h0 = y0 / std::sqrt(dsq + y0sq), h1 = y1 / std::sqrt(dsq + y1sq);
   const float hv = h0 + v * (h1 - h0), hv2 = hv * hv;
-  const float yv = hv2 < 1.0f - 1e-6f ? (hv * d) / std::sqrt(1.0f - hv2) : y1;
+  const float yv = hv2 < 1.0f - 1e-6f ? hv * std::sqrt(dsq / (1.0f - hv2)) : y1;
   return Vec2(std::clamp((xu - x0) / ex_length, 0.0f, 1.0f), std::clamp((yv - y0) / ey_length, 0.0f, 1.0f));
 }
 

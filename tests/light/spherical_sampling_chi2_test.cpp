@@ -213,15 +213,14 @@ TEST_P(SphericalRectangleChi2, DirectionsAreUniformInTheRectanglesSolidAngle) {
 //   edge, the float acos of nearly opposite edge normals loses half its digits: the solid angle
 //   is off by 0.3 % (1e-3), 10 % (3e-4 beyond a y edge) and 60 % (1e-4 beyond x1), and the
 //   directions do not follow it (p = 0).
-// - small (1.1e-3 sr) and cutoff (3.8e-4 sr): 2-3e-4 of the samples computed up to 1e-4 of the
-//   edge length (2-3e-6 rad) beyond the x edges, then clamped onto them (cu and sqrt(1 - cu^2)
-//   lose digits when the rectangle is small);
 // - grazing (0.02 in front of the plane, 0.7 beyond an edge; 1.3e-2 sr): 8e-5 of the samples up
-//   to 1.4e-3 of the edge length (1e-3 rad) beyond the x edges, clamped.
-// The histograms pass at 1e5 samples in all three; the clamped points are the failure.
+//   to 1.4e-3 of the edge length (1e-3 rad) beyond the x edges, clamped. The histogram passes at
+//   1e5 samples; the clamped points are the failure.
+// small (1.1e-3 sr) and cutoff (3.8e-4 sr) failed the same way (2-3e-4 of the samples clamped)
+// until sample() took its angle relative to pi and xu without 1 - cu^2 (2026-12-17).
 const std::vector<RectangleCase> rectangle_cases = {
     {"mid", {0.5, 0.3, 1.0}},        {"near", {0.7, 0.2, 0.03}},         {"off_corner", {-0.8, -0.6, 0.5}},
-    {"distance_5", {0.6, 0.4, 5.0}}, {"small", {0.6, 0.4, 30.0}, true}, {"cutoff", {0.6, 0.4, 50.0}, true},
+    {"distance_5", {0.6, 0.4, 5.0}}, {"small", {0.6, 0.4, 30.0}},       {"cutoff", {0.6, 0.4, 50.0}},
     {"grazing", {1.9, 0.5, 0.02}, true}, {"edge_on", {1.5, 0.4, 1e-3}, true}};
 std::string rectangle_name(const ::testing::TestParamInfo<RectangleCase>& info) { return info.param.name; }
 INSTANTIATE_TEST_SUITE_P(Places, SphericalRectangleChi2, ::testing::ValuesIn(select(rectangle_cases, false)), rectangle_name);

@@ -7,15 +7,27 @@
 
 namespace lancer {
 
+/// The frame of a rectangle with orthogonal edges ex, ey: unit edges x, y, z = x cross y and the
+/// edge lengths; it does not depend on the point the rectangle is seen from (a light keeps one).
+struct RectangleFrame {
+  Vec3 x{1.0f, 0.0f, 0.0f}, y{0.0f, 1.0f, 0.0f}, z{0.0f, 0.0f, 1.0f};
+  float ex_length = 1.0f, ey_length = 1.0f;
+
+  RectangleFrame() = default;
+  RectangleFrame(const Vec3& ex, const Vec3& ey);
+};
+
 /// The spherical rectangle of corner s, orthogonal edges ex, ey, seen from o.
 struct SphericalRectangle {
-  Vec3 o, x, y, z;
-  float z0, z0sq, x0, y0, y0sq, x1, y1, y1sq, b0, b1, b0sq, k;
+  float z0, z0sq, x0, y0, y0sq, x1, y1, y1sq, b0, b1;
+  float one_minus_b0sq;  // z0^2 / (z0^2 + y0^2)
+  float g23 = 0.0f;  // the angles at the x0 corners, summed, minus pi (pi - k in Urena et al.)
   float solid_angle = 0.0f;  // 0 when o is within 1e-3 of the rectangle's size from its plane,
                              // where float cannot resolve it (sample by area there)
   float ex_length = 0.0f, ey_length = 0.0f;
 
   SphericalRectangle(const Vec3& s, const Vec3& ex, const Vec3& ey, const Vec3& o);
+  SphericalRectangle(const Vec3& s, const RectangleFrame& frame, const Vec3& o);
   /// Rectangle coordinates (a, b) in [0,1]^2 of the point seen in the sampled direction.
   Vec2 sample(float u, float v) const;
 };
