@@ -12,6 +12,7 @@ void prepare(RectangleLight& l) {
   const Vec3 c = glm::cross(l.edge_u, l.edge_v);
   l.area = glm::length(c);
   l.normal = l.area > 0.0f ? c / l.area : Vec3(0.0f, 0.0f, 1.0f);
+  l.frame = RectangleFrame(l.edge_u, l.edge_v);
 }
 
 Vec2 rectangle_uv(const RectangleLight& l, const Vec2& ab) {
@@ -30,7 +31,7 @@ LightSample sample(const RectangleLight& l, const std::vector<Texture>& textures
   Vec2 ab = u;
   float pdf_area = 1.0f / l.area;
   if (strategy == LightSampling::SolidAngle) {
-    const SphericalRectangle sr(l.corner, l.edge_u, l.edge_v, x);
+    const SphericalRectangle sr(l.corner, l.frame, x);
     if (sr.solid_angle > min_spherical_solid_angle) {
       ab = sr.sample(u.x, u.y);
       s.pdf = 1.0f / sr.solid_angle;
@@ -49,7 +50,7 @@ float pdf(const RectangleLight& l, const Vec3& x, const LightHit& y, LightSampli
   const float g = area_to_solid_angle(x, y.p, y.n, l.emission.two_sided);
   if (!(g > 0.0f)) return 0.0f;
   if (strategy_at(l, x, strategy) == LightSampling::SolidAngle) {
-    const SphericalRectangle sr(l.corner, l.edge_u, l.edge_v, x);
+    const SphericalRectangle sr(l.corner, l.frame, x);
     if (sr.solid_angle > min_spherical_solid_angle) return 1.0f / sr.solid_angle;
   }
   return g / l.area;

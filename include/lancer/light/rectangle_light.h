@@ -5,6 +5,7 @@
 #include "lancer/light/area_emission.h"
 #include "lancer/light/light_sample.h"
 #include "lancer/light/light_sampling.h"
+#include "lancer/light/spherical_sampling.h"
 
 #include <array>
 
@@ -18,9 +19,10 @@ struct RectangleLight {
   bool swapped = false;      // edge_u runs along p3 - p0 and edge_v along p1 - p0
   Vec3 normal{0.0f, 0.0f, 1.0f};
   float area = 0.0f;
+  RectangleFrame frame;  // of the edges, for solid-angle sampling (it does not depend on the shading point)
 };
 
-/// Fills normal and area from the edges.
+/// Fills normal, area and frame from the edges.
 void prepare(RectangleLight& l);
 /// The mesh uv of the point at rectangle coordinates (a, b), as a ray hit would interpolate it.
 Vec2 rectangle_uv(const RectangleLight& l, const Vec2& ab);
