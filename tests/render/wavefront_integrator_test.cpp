@@ -72,6 +72,24 @@ TEST(WavefrontIntegrator, EqualsTheRecursiveIntegrator) {
   }
 }
 
+TEST(WavefrontIntegrator, EqualsTheRecursiveIntegratorWhenGlassChoosesOneLobe) {
+  // past split_depth a hash of the path, not the order of tracing, draws the lobe: breadth-first
+  // and depth-first schedules choose alike
+  for (const char* name : {"cornell-area.json", "knot.json", "whitted.json"}) {
+    Scene s = small_scene(name);
+    s.render.split_depth = 1;
+    const RenderOutput recursive = render_image(s, options(s, false));
+    const RenderOutput wave = render_image(s, options(s, true));
+    EXPECT_TRUE(recursive.film.to_state_image().pixels == wave.film.to_state_image().pixels) << name;
+    EXPECT_EQ(wave.counts.refraction, recursive.counts.refraction) << name;
+    // and it traces fewer rays than splitting at every depth
+    Scene full = small_scene(name);
+    EXPECT_LT(recursive.counts.reflection + recursive.counts.refraction,
+              render_image(full, options(full, false)).counts.reflection + render_image(full, options(full, false)).counts.refraction)
+        << name;
+  }
+}
+
 TEST(WavefrontIntegrator, BitIdenticalAcrossThreadsAndTiles) {
   for (const char* filter : {"box", "gaussian"}) {
     Scene s = load_scene(std::string(LANCER_SOURCE_DIR) + "/scenes/cornell-area.json");

@@ -178,6 +178,44 @@ TEST(Stability, GlassIsInvisibleInAWhiteFurnaceAndTruncationMatchesTheSeries) {
   }
 }
 
+TEST(Stability, ChoosingOneGlassLobePastTheSplitDepthKeepsTheSeriesMean) {
+  // split_depth 0: every glass hit continues along one lobe, chosen by weight and weighted by
+  // 1 / its probability. The centre ray's mean over many samples must still be the series of the
+  // test above (a closed form); one sample is 0.47 or 1.03 or 0 (cut), sigma < 0.2, so at 65536
+  // samples 4e-3 is more than 5 sigma. Leaving out the 1 / p weight would give 0.0034 at depth 1.
+  const double r = fresnel_dielectric(1.0f, 1.0f, 1.5f), t = 1.0 - r;
+  for (int depth : {1, 2, 3, 6}) {
+    Scene s;
+    s.materials.push_back(glass(1.5f));
+    s.spheres.push_back({DVec3(0.0), 1.0});
+    Shape sh;
+    sh.kind = GeometryKind::Sphere;
+    s.shapes.push_back(sh);
+    s.render.background = Rgb(1.0f);
+    s.render.width = s.render.height = 1;
+    s.render.spp = 65536;
+    s.render.max_depth = depth;
+    s.render.split_depth = 0;
+    s.camera.position = DVec3(0, 0, 4);
+    s.camera.look_at = DVec3(0.0);
+    s.camera.fov_y_degrees = 1e-4f;
+    s.commit();
+    RenderOptions o = render_options_for(s.render);
+    o.integrator.min_weight = 0.0f;
+    const RenderOutput out = render_image(s, o);
+    double escaped = r;
+    for (int k = 1; k < depth; ++k) escaped += t * std::pow(r, k - 1) * t;
+    const double mean = out.film.pixel(0, 0).g, cut = out.counts.truncated_weight / double(s.render.spp);
+    std::printf("split depth 0, max depth %d: mean %.5f, series %.5f; cut %.5f, series %.5f; rays %llu\n", depth,
+                mean, escaped, cut, 1.0 - escaped,
+                static_cast<unsigned long long>(out.counts.camera + out.counts.reflection + out.counts.refraction));
+    EXPECT_NEAR(mean, escaped, 4e-3) << depth;
+    EXPECT_NEAR(cut, 1.0 - escaped, 4e-3) << depth;
+    // one ray per bounce: at most depth + 1 rays a sample
+    EXPECT_LE(out.counts.camera + out.counts.reflection + out.counts.refraction, uint64_t(depth + 1) * s.render.spp);
+  }
+}
+
 TEST(Stability, NestedAndTouchingMedia) {
   const double tilt = glm::radians(30.0);
   const DMat4 place = glm::translate(DMat4(1.0), DVec3(0, 0, -1)) * glm::rotate(DMat4(1.0), tilt, DVec3(0, 1, 0));

@@ -11,8 +11,8 @@ namespace lancer {
 /// Jacobian cos(theta_light) / d^2 uniform over the light; over a planar light it is h / d^3 (h: the
 /// point's height above the light's plane). Where it varies by less than this factor over the
 /// light as seen from the point (far or small lights), area sampling has about the same variance
-/// at a fraction of the cost of a spherical rectangle or triangle (~16 ns against ~135 ns a
-/// sample), so Auto samples by area there and by solid angle elsewhere. The factor 3 was measured
+/// at a fraction of the cost of a spherical rectangle or triangle (a rectangle sample by area:
+/// 267 instructions; by solid angle: 827, 1318 before 2026-12-17), so Auto samples by area there and by solid angle elsewhere. The factor 3 was measured
 /// (docs/sampling.md, "Auto's threshold"): at 2 the penumbra scene, whose noise is visibility, paid
 /// 40 % more time to an error for solid angles that did not lower it; above 3 the plane under a
 /// large near light gave back solid-angle sampling's gain (its relMSE at 16 spp, against that at
