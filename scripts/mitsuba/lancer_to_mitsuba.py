@@ -169,7 +169,7 @@ class Converter:
         shutter = r.get("shutter", [0, 0])
         self.shutter_open = float(shutter[0])
         self.moving = float(shutter[1]) > float(shutter[0])
-        if r.get("light_sampling", "solid-angle") not in ("solid-angle", "area"):
+        if r.get("light_sampling", "auto") not in ("solid-angle", "area", "auto"):
             self.fail("render.light_sampling", "unknown strategy")
         self.background = _color(r.get("background"), 0.0)
         f = r.get("filter", {"type": "box"})
@@ -184,9 +184,9 @@ class Converter:
             # Mitsuba's gaussian is cut at 4 sigma (lancer: 3) and its mitchell has a fixed radius
             self.fail("render.filter.type", "filter \"%s\" has no exact Mitsuba counterpart (box, tent)" % kind)
         self.rfilter = rf
-        if r.get("sampler", "stratified") != "independent":
+        if r.get("sampler", "sobol") != "independent":
             self.notes.append("sampler: Mitsuba uses `independent` (lancer: %s); the mean does not depend on it"
-                              % r.get("sampler", "stratified"))
+                              % r.get("sampler", "sobol"))
         self.d["integrator"] = {"type": "lancer_whitted", "max_depth": self.max_depth,
                                 "light_samples": self.light_samples,
                                 "glossy_samples": int(r.get("glossy_samples", 4)), "min_weight": self.min_weight,

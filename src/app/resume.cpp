@@ -20,7 +20,10 @@ std::string as_text(const MetadataValue& v) {
 
 std::string stored(const Image& img, const std::string& key) {
   const auto it = img.metadata.find(key);
-  return it == img.metadata.end() ? "(absent)" : it->second;
+  if (it != img.metadata.end()) return it->second;
+  // keys added after files were written: such a file was rendered with the key's old behaviour
+  if (key == "lancer:split_depth") return "100000";
+  return "(absent)";
 }
 
 /// The same value, written by this build and read back (numbers as numbers: "0.5" = "0.500000").

@@ -165,7 +165,8 @@ void Sampler::start(int px, int py, int sample_index) {
   m_dimension = first_free_dimension;
 }
 
-uint32_t Sampler::sample_key() const { return hash_combine(m_pixel_hash, m_sample); }
+// its own domain ("keys"), apart from the dimensions' pattern seeds hash_combine(m_pixel_hash, d)
+uint32_t Sampler::sample_key() const { return hash_combine(hash_combine(m_pixel_hash, 0x6b657973U), m_sample); }
 
 float Sampler::get_1d_at(uint32_t dimension, uint32_t sub, uint32_t count) const {
   const uint32_t pattern = hash_combine(m_pixel_hash, 2 * dimension + 1);

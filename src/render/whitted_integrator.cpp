@@ -219,12 +219,17 @@ void BasicWhittedIntegrator<Tap>::scatter_delta(const PendingRay& pr, const Shad
   const DeltaLobes d = delta_lobes(bsdf, sp.to_local(sp.wo));
   int first = 0, end = d.count;
   float scale = 1.0f;
-  if (d.count == 2 && pr.depth >= m_options.split_depth) {
-    // past the split depth a dielectric continues along one of its two lobes, chosen with
-    // probability p_i proportional to the luminance of its weight and weighted 1 / p_i: the same
-    // expected radiance from one ray instead of two (a hash of the path, not a sampler dimension,
-    // draws the choice, so it does not depend on the order the paths are traced in)
-    const float w0 = luminance(pr.weight * d.lobes[0].weight), w1 = luminance(pr.weight * d.lobes[1].weight);
+  if (d.count == 2 && (d.lobes[0].lobe & lobe::transmission) != (d.lobes[1].lobe & lobe::transmission) &&
+      pr.depth >= m_options.split_depth) {
+    // past the split depth a dielectric continues along its reflection or its refraction, chosen
+    // with probability p_i proportional to the share of the image its weight carries (radiance
+    // over n^2 in the medium it enters: R and 1 - R for clear glass) and weighted 1 / p_i: the
+    // same expected radiance from one ray instead of two (a hash of the path, not a sampler
+    // dimension, draws the choice, so it does not depend on the order the paths are traced in)
+    auto share = [&](int i) {
+      return float(image_share(pr.weight * d.lobes[i].weight, d.lobes[i].lobe & lobe::transmission ? beyond : pr.media));
+    };
+    const float w0 = share(0), w1 = share(1);
     if (!(w0 + w1 > 0.0f)) return;
     const float p0 = w0 / (w0 + w1);
     first = unit_float(hash_u32(pr.key)) < p0 ? 0 : 1;

@@ -61,6 +61,30 @@ TEST(CliHabits, CameraOverridesEqualEditingTheScene) {
   EXPECT_EQ(run_lancer("render " + dir + "/a.json --look-at 1,2 -o " + dir + "/x.exr").exit_code, 2);
 }
 
+TEST(CliHabits, SplitDepthIsARenderSettingThatResumeAndTheFileKeep) {
+  const std::string dir = test::temp_dir("split");
+  const std::string scene = std::string(LANCER_SOURCE_DIR) + "/scenes/whitted.json", small = " --width 24 --height 24 --spp 2";
+  auto r = run_lancer("render " + scene + small + " --split-depth 1 -o " + dir + "/a.exr");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Image a = read_image(dir + "/a.exr");
+  EXPECT_EQ(a.metadata.at("lancer:split_depth"), "1");
+  ASSERT_EQ(run_lancer("render " + scene + small + " --set render.split_depth=1 -o " + dir + "/b.exr").exit_code, 0);
+  EXPECT_EQ(a.pixels, read_image(dir + "/b.exr").pixels);
+  ASSERT_EQ(run_lancer("render " + scene + small + " -o " + dir + "/c.exr").exit_code, 0);
+  EXPECT_EQ(read_image(dir + "/c.exr").metadata.at("lancer:split_depth"), "100000");
+  EXPECT_NE(a.pixels, read_image(dir + "/c.exr").pixels);  // the glass spheres chose one lobe
+  // a different split depth is a different render: resume refuses to mix them
+  r = run_lancer("render " + scene + " --width 24 --height 24 --spp 4 --resume -o " + dir + "/a.exr");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(has(r, "lancer:split_depth")) << r.output;
+  for (const std::string bad : {" --split-depth -1", " --set render.split_depth=-1", " --set render.split_depth=100001"}) {
+    r = run_lancer("render " + scene + small + bad + " -o " + dir + "/bad.exr");
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
+    EXPECT_TRUE(has(r, "split")) << bad << ": " << r.output;
+    EXPECT_FALSE(test::file_exists(dir + "/bad.exr"));
+  }
+}
+
 TEST(CliHabits, SetOverridesEqualEditingTheSceneAndNameBadKeys) {
   const std::string dir = test::temp_dir("set");
   test::write_file(dir + "/a.json", scene_json(camera_a));

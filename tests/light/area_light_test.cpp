@@ -198,6 +198,12 @@ TEST(AreaLight, AutoStrategyIsUnbiasedAndChoosesByHowMuchTheJacobianVaries) {
   EXPECT_EQ(strategy_at(r, placements[0].x, LightSampling::Auto), LightSampling::SolidAngle);
   EXPECT_EQ(strategy_at(r, placements[1].x, LightSampling::Auto), LightSampling::Area);
   EXPECT_EQ(strategy_at(r, placements[0].x, LightSampling::Area), LightSampling::Area);
+  // the threshold itself: solid angle from a Jacobian ratio (d_max / d_min)^3 of 3 on (measured,
+  // docs/sampling.md "Auto's threshold"), area below
+  for (const auto& [ratio, expected] : {std::pair{2.5f, LightSampling::Area}, std::pair{2.9f, LightSampling::Area},
+                                        std::pair{3.1f, LightSampling::SolidAngle}, std::pair{8.0f, LightSampling::SolidAngle}}) {
+    EXPECT_EQ(auto_light_sampling(1.0f, std::cbrt(ratio * ratio)), expected) << ratio;
+  }
   const EmitterTriangle& t = std::get<TriangleMeshLight>(tri).triangles[0];
   EXPECT_EQ(strategy_at(t, placements[0].x, LightSampling::Auto), LightSampling::SolidAngle);
   EXPECT_EQ(strategy_at(t, placements[1].x, LightSampling::Auto), LightSampling::Area);

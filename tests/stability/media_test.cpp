@@ -59,7 +59,9 @@ TEST(Stability, ThinGlassAndFoil) {
     const double r = fresnel_dielectric(float(std::cos(tilt)), 1.0f, 1.5f);
     const double trans = (1 - r) * (1 - r) / (1 - r * r);
     // over the whole image: a row's two edge pixels estimate their coverage from 64 samples
-    // stratified in x, so one row alone is off by up to 2/64 px of its 2 px
+    // stratified in x, so one row alone is off by up to 2/64 px of its 2 px. The 0.01 checks
+    // the two faces' Fresnel losses; it does not resolve the inner reflections (the series adds
+    // 0.0017 to (1 - R)^2)
     const double measured = image_sum(img) / image_sum(ref);
     std::printf("  %-8g %8.3f / %8.3f   %7.4f / %7.4f\n", t, shift, expected, measured, trans);
     EXPECT_NEAR(shift, expected, 0.5) << t;
@@ -145,6 +147,7 @@ TEST(Stability, GlassIsInvisibleInAWhiteFurnaceAndTruncationMatchesTheSeries) {
     // No pixel misses more weight than all the cut rays carried: near a sphere's silhouette light
     // enters at grazing incidence and keeps R ~ 0.9 at each inner bounce, so where a sample falls
     // decides what it loses (the nearest stratified sample lost 0.9e-4 of its pixel, sobol's 1.7e-4)
+    EXPECT_NEAR(missing, out.counts.truncated_weight, samples * 2e-7);  // 6e-8 a pixel of rounding, x 3
     EXPECT_LE(worst * s.render.spp, out.counts.truncated_weight + 1e-6);
     EXPECT_LT(out.counts.truncated_weight / samples, 1e-5);
   }
@@ -179,10 +182,11 @@ TEST(Stability, GlassIsInvisibleInAWhiteFurnaceAndTruncationMatchesTheSeries) {
 }
 
 TEST(Stability, ChoosingOneGlassLobePastTheSplitDepthKeepsTheSeriesMean) {
-  // split_depth 0: every glass hit continues along one lobe, chosen by weight and weighted by
-  // 1 / its probability. The centre ray's mean over many samples must still be the series of the
-  // test above (a closed form); one sample is 0.47 or 1.03 or 0 (cut), sigma < 0.2, so at 65536
-  // samples 4e-3 is more than 5 sigma. Leaving out the 1 / p weight would give 0.0034 at depth 1.
+  // split_depth 0: every glass hit continues along one lobe, chosen by the share of the image
+  // its weight carries (R or 1 - R here) and weighted by 1 / its probability. The centre ray's
+  // mean over many samples must still be the series of the test above (a closed form); one sample
+  // is 1 (escaped) or 0 (cut), sigma <= 0.2, so at 65536 samples 4e-3 is 5 sigma. Leaving out
+  // the 1 / p weight would give R^2 = 0.0016 at depth 1.
   const double r = fresnel_dielectric(1.0f, 1.0f, 1.5f), t = 1.0 - r;
   for (int depth : {1, 2, 3, 6}) {
     Scene s;
