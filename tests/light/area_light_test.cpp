@@ -198,8 +198,9 @@ TEST(AreaLight, AutoStrategyIsUnbiasedAndChoosesByHowMuchTheJacobianVaries) {
   EXPECT_EQ(strategy_at(r, placements[0].x, LightSampling::Auto), LightSampling::SolidAngle);
   EXPECT_EQ(strategy_at(r, placements[1].x, LightSampling::Auto), LightSampling::Area);
   EXPECT_EQ(strategy_at(r, placements[0].x, LightSampling::Area), LightSampling::Area);
-  // the threshold itself: solid angle from a Jacobian ratio (d_max / d_min)^3 of 3 on (measured,
-  // docs/sampling.md "Auto's threshold"), area below
+  // the threshold itself: solid angle from a Jacobian ratio (d_max / d_min)^3 of 3 on, area below.
+  // 3 is a measured choice (docs/sampling.md "Auto's threshold"), not a closed form: this pins
+  // the rule against change; the estimates above check that either choice is right
   for (const auto& [ratio, expected] : {std::pair{2.5f, LightSampling::Area}, std::pair{2.9f, LightSampling::Area},
                                         std::pair{3.1f, LightSampling::SolidAngle}, std::pair{8.0f, LightSampling::SolidAngle}}) {
     EXPECT_EQ(auto_light_sampling(1.0f, std::cbrt(ratio * ratio)), expected) << ratio;

@@ -41,6 +41,38 @@ double slab_shift(const std::vector<std::pair<double, double>>& slabs, double ti
   return shift;
 }
 
+/// The centre ray of a glass sphere (ior 1.5, radius 1) under a white background: a 1-pixel
+/// camera with a 1e-4 degree field of view on the sphere's axis, no min_weight cut.
+RenderOutput render_sphere_centre_ray(int max_depth, int spp, int split_depth) {
+  Scene s;
+  s.materials.push_back(glass(1.5f));
+  s.spheres.push_back({DVec3(0.0), 1.0});
+  Shape sh;
+  sh.kind = GeometryKind::Sphere;
+  s.shapes.push_back(sh);
+  s.render.background = Rgb(1.0f);
+  s.render.width = s.render.height = 1;
+  s.render.spp = spp;
+  s.render.max_depth = max_depth;
+  s.render.split_depth = split_depth;
+  s.camera.position = DVec3(0, 0, 4);
+  s.camera.look_at = DVec3(0.0);
+  s.camera.fov_y_degrees = 1e-4f;
+  s.commit();
+  RenderOptions o = render_options_for(s.render);
+  o.integrator.min_weight = 0.0f;
+  return render_image(s, o);
+}
+
+/// What escapes along the axis within max_depth bounces, in closed form: R + T sum_{k<D} R^(k-1) T
+/// with R = the normal-incidence Fresnel reflectance of 1.5 and T = 1 - R.
+double sphere_centre_ray_series(int max_depth) {
+  const double r = fresnel_dielectric(1.0f, 1.0f, 1.5f), t = 1.0 - r;
+  double escaped = r;
+  for (int k = 1; k < max_depth; ++k) escaped += t * std::pow(r, k - 1) * t;
+  return escaped;
+}
+
 TEST(Stability, ThinGlassAndFoil) {
   const double tilt = glm::radians(35.0);
   // the scene is about 4 units across: the thinnest pane is 1e-6 of it
@@ -152,27 +184,9 @@ TEST(Stability, GlassIsInvisibleInAWhiteFurnaceAndTruncationMatchesTheSeries) {
     EXPECT_LT(out.counts.truncated_weight / samples, 1e-5);
   }
   // the centre ray of a sphere stays on its axis: escaping energy R + T sum_{k<D} R^(k-1) T
-  const double r = fresnel_dielectric(1.0f, 1.0f, 1.5f), t = 1.0 - r;
   for (int depth = 1; depth <= 5; ++depth) {
-    Scene s;
-    s.materials.push_back(glass(1.5f));
-    s.spheres.push_back({DVec3(0.0), 1.0});
-    Shape sh;
-    sh.kind = GeometryKind::Sphere;
-    s.shapes.push_back(sh);
-    s.render.background = Rgb(1.0f);
-    s.render.width = s.render.height = 1;
-    s.render.spp = 1;
-    s.render.max_depth = depth;
-    s.camera.position = DVec3(0, 0, 4);
-    s.camera.look_at = DVec3(0.0);
-    s.camera.fov_y_degrees = 1e-4f;
-    s.commit();
-    RenderOptions o = render_options_for(s.render);
-    o.integrator.min_weight = 0.0f;
-    const RenderOutput out = render_image(s, o);
-    double escaped = r;
-    for (int k = 1; k < depth; ++k) escaped += t * std::pow(r, k - 1) * t;
+    const RenderOutput out = render_sphere_centre_ray(depth, 1, 100000);
+    const double escaped = sphere_centre_ray_series(depth);
     const double lost = 1.0 - out.film.pixel(0, 0).g;
     std::printf("case 4: max depth %d: lost %.6f, series %.6f, reported truncated %.6f\n", depth, lost, 1.0 - escaped,
                 out.counts.truncated_weight);
@@ -187,36 +201,18 @@ TEST(Stability, ChoosingOneGlassLobePastTheSplitDepthKeepsTheSeriesMean) {
   // mean over many samples must still be the series of the test above (a closed form); one sample
   // is 1 (escaped) or 0 (cut), sigma <= 0.2, so at 65536 samples 4e-3 is 5 sigma. Leaving out
   // the 1 / p weight would give R^2 = 0.0016 at depth 1.
-  const double r = fresnel_dielectric(1.0f, 1.0f, 1.5f), t = 1.0 - r;
+  constexpr int spp = 65536;
   for (int depth : {1, 2, 3, 6}) {
-    Scene s;
-    s.materials.push_back(glass(1.5f));
-    s.spheres.push_back({DVec3(0.0), 1.0});
-    Shape sh;
-    sh.kind = GeometryKind::Sphere;
-    s.shapes.push_back(sh);
-    s.render.background = Rgb(1.0f);
-    s.render.width = s.render.height = 1;
-    s.render.spp = 65536;
-    s.render.max_depth = depth;
-    s.render.split_depth = 0;
-    s.camera.position = DVec3(0, 0, 4);
-    s.camera.look_at = DVec3(0.0);
-    s.camera.fov_y_degrees = 1e-4f;
-    s.commit();
-    RenderOptions o = render_options_for(s.render);
-    o.integrator.min_weight = 0.0f;
-    const RenderOutput out = render_image(s, o);
-    double escaped = r;
-    for (int k = 1; k < depth; ++k) escaped += t * std::pow(r, k - 1) * t;
-    const double mean = out.film.pixel(0, 0).g, cut = out.counts.truncated_weight / double(s.render.spp);
+    const RenderOutput out = render_sphere_centre_ray(depth, spp, 0);
+    const double escaped = sphere_centre_ray_series(depth);
+    const double mean = out.film.pixel(0, 0).g, cut = out.counts.truncated_weight / double(spp);
     std::printf("split depth 0, max depth %d: mean %.5f, series %.5f; cut %.5f, series %.5f; rays %llu\n", depth,
                 mean, escaped, cut, 1.0 - escaped,
                 static_cast<unsigned long long>(out.counts.camera + out.counts.reflection + out.counts.refraction));
     EXPECT_NEAR(mean, escaped, 4e-3) << depth;
     EXPECT_NEAR(cut, 1.0 - escaped, 4e-3) << depth;
     // one ray per bounce: at most depth + 1 rays a sample
-    EXPECT_LE(out.counts.camera + out.counts.reflection + out.counts.refraction, uint64_t(depth + 1) * s.render.spp);
+    EXPECT_LE(out.counts.camera + out.counts.reflection + out.counts.refraction, uint64_t(depth + 1) * spp);
   }
 }
 
