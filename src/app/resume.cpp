@@ -3,6 +3,7 @@
 
 #include "lancer/core/error.h"
 #include "lancer/io/image_reader.h"
+#include "lancer/scene/render_settings.h"
 
 #include <fmt/format.h>
 
@@ -22,7 +23,7 @@ std::string stored(const Image& img, const std::string& key) {
   const auto it = img.metadata.find(key);
   if (it != img.metadata.end()) return it->second;
   // keys added after files were written: such a file was rendered with the key's old behaviour
-  if (key == "lancer:split_depth") return "100000";
+  if (key == "lancer:split_depth") return std::to_string(split_at_every_depth);
   return "(absent)";
 }
 

@@ -73,7 +73,7 @@ struct Parser {
     s.height = int(r.get_int("height", s.height, 1, 32768));
     s.spp = int(r.get_int("spp", s.spp, 1, 1 << 20));
     s.max_depth = int(r.get_int("max_depth", s.max_depth, 0, 100000));
-    s.split_depth = int(r.get_int("split_depth", s.split_depth, 0, 100000));
+    s.split_depth = int(r.get_int("split_depth", s.split_depth, 0, split_at_every_depth));
     s.seed = uint32_t(r.get_int("seed", s.seed, 0, 0xffffffffLL));
     s.background = r.get_color("background", s.background);
     s.sampler = r.get_string("sampler", s.sampler);

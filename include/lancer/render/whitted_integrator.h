@@ -28,7 +28,7 @@ struct LightSample;
 
 struct IntegratorOptions {
   int max_depth = 8;          // specular and glossy bounces; primary ray = depth 0
-  int split_depth = 100000;   // dielectric hits at a depth below it trace both delta lobes, deeper ones one by weight
+  int split_depth = split_at_every_depth;  // dielectric hits at a depth below it trace both delta lobes, deeper ones one by weight
   float min_weight = 1e-4f;   // rays whose path weight falls below this are not traced
   OffsetPolicy offset;
   int light_samples = 1;      // shadow rays per area light per shading point, stratified over the light

@@ -27,6 +27,9 @@ enum class FilterKind : uint8_t { Box, Tent, Gaussian, Mitchell };
 bool parse_filter_kind(const std::string& name, FilterKind& kind);
 const char* filter_name(FilterKind kind);
 
+/// The split_depth that splits every dielectric hit (no depth reaches it; also the largest allowed).
+inline constexpr int split_at_every_depth = 100000;
+
 struct RenderSettings {
   int width = 512;
   int height = 512;
@@ -34,7 +37,7 @@ struct RenderSettings {
   int max_depth = 8;   // primary ray = depth 0; a hit at depth d spawns specular rays if d < max_depth
   /// A dielectric hit at depth d < split_depth traces both its reflected and refracted rays
   /// (Whitted); deeper, one of them, chosen by weight (same mean, fewer rays: docs/sampling.md)
-  int split_depth = 100000;
+  int split_depth = split_at_every_depth;
   uint32_t seed = 0;
   Rgb background{0.0f};  // radiance of rays that leave the scene
   std::string sampler = "sobol";        // regular, stratified, independent, sobol, zsobol

@@ -109,7 +109,7 @@ BenchReference bench_reference(Scene& scene, const ReferenceRequest& req) {
   RenderSettings saved = scene.render;
   scene.render.spp = req.spp;
   scene.render.sampler = "stratified";
-  scene.render.split_depth = 100000;  // both glass rays at every depth: the reference does not share a lobe choice's noise
+  scene.render.split_depth = split_at_every_depth;  // both glass rays at every depth: the reference does not share a lobe choice's noise
   RenderOptions options = render_options_for(scene.render);
   options.threads = req.threads;
   options.track_variance = true;
